@@ -1,0 +1,18 @@
+# The DEM engine: no VTK in here (render/ reads run.h5 through engine/io).
+file(GLOB_RECURSE ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+
+# The default scene is compiled in, so `chipdem run` works without share/ installed.
+set(DEFAULT_SCENE_FILE ${PROJECT_SOURCE_DIR}/share/scenes/default.toml)
+set(EMBEDDED_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_default_scene.h)
+add_custom_command(
+  OUTPUT ${EMBEDDED_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${DEFAULT_SCENE_FILE} -DOUTPUT=${EMBEDDED_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${DEFAULT_SCENE_FILE} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake)
+
+add_library(engine STATIC ${ENGINE_SOURCES} ${EMBEDDED_HEADER})
+target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(engine PUBLIC CHIPDEM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(engine PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX
+                      ${HDF5_C_LIBRARIES})
+target_include_directories(engine SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})

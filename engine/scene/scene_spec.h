@@ -1,0 +1,96 @@
+#pragma once
+// The resolved, validated description of one run. Every field carries its unit in its name,
+// matching the TOML key `section.key` (e.g. tool.rake_angle_deg <-> tool.rake_angle_deg).
+// Values are in the units of the key; the engine converts to SI when it builds the World.
+#include <string>
+
+namespace chipdem {
+
+struct BondTypeSpec {
+  double youngs_modulus_GPa = 0;   // E_mu of the cohesive beam
+  double beam_width_ratio = 1;     // beam width b = ratio * disc diameter
+  double tensile_strength_MPa = 0; // max normal stress (axial + bending) before failure
+  double shear_strength_MPa = 0;   // max shear stress before failure
+};
+
+struct SpecimenSpec {
+  double disc_diameter_um = 7.0;
+  double fibre_orientation_deg = 45.0;  // [0, 180), from +x counter-clockwise
+  double fibre_volume_fraction = 0.6;   // (0, 1]
+  double fibre_density_kg_per_m3 = 1760;
+  double matrix_density_kg_per_m3 = 1250;
+  double margin_below_cut_mm = 0.12;    // material kept under the machined surface
+  double margin_ahead_mm = 0.10;        // material kept ahead of the tool's final position
+  double clamp_band_um = 15;            // clamped band at the bottom and at the far end
+};
+
+struct BondsSpec {
+  std::string law = "beam";
+  double damping_ratio = 0.1;  // dashpot on the bond's relative velocity, ratio of critical
+  BondTypeSpec fibre;          // along a fibre row
+  BondTypeSpec matrix;         // matrix-matrix
+  BondTypeSpec interface;      // fibre-matrix and across two neighbouring fibre rows
+};
+
+struct ContactsSpec {
+  std::string normal_law = "linear-dashpot";
+  std::string tangential_law = "incremental-coulomb";
+  std::string cohesive_law = "none";
+  double normal_modulus_GPa = 20;          // K = modulus * out-of-plane thickness
+  double tangential_stiffness_ratio = 0.5; // K_t / K
+  double damping_ratio = 0.3;              // alpha of the seed paper
+  double friction_coefficient = 0.4;       // particle-particle mu
+};
+
+struct ToolSpec {
+  double rake_angle_deg = 10;      // from the normal to the cut surface; positive leans back
+  double clearance_angle_deg = 7;  // flank face angle above the machined surface
+  double edge_radius_um = 5;
+  double normal_modulus_GPa = 100; // K_tool = modulus * thickness
+  double tangential_stiffness_ratio = 0.5;
+  double damping_ratio = 0.3;
+  double friction_coefficient = 0.3;
+  double rake_face_length_mm = 0.3;
+  double flank_face_length_mm = 0.1;
+};
+
+struct CutSpec {
+  double depth_of_cut_mm = 0.05;
+  double cut_length_mm = 0.3;
+  double cutting_speed_m_per_s = 10;
+  double start_gap_um = 5;   // gap between the tool edge and the workpiece at t = 0
+};
+
+struct NumericsSpec {
+  double time_step_safety_factor = 0.5;   // times the critical step
+  double mass_scaling_factor = 1;         // multiplies all densities
+  double global_damping_per_us = 0;       // mass-proportional viscous damping
+  double neighbour_skin_fraction = 0.3;   // Verlet skin as a fraction of the disc diameter
+  double max_overlap_fraction = 0.5;      // stop when an overlap exceeds this share of a radius
+  double max_energy_balance_error = 0.1;  // stop when |balance error| / work exceeds this
+  int threads = 0;                        // 0: OpenMP default
+};
+
+struct OutputSpec {
+  double frame_interval_us = 0.5;
+  double force_sample_interval_us = 0.05;
+};
+
+struct ProbesSpec {
+  double contour_bin_um = 2.0;
+  double steady_state_start_fraction = 0.4;  // share of the cut length before steady state
+};
+
+struct SceneSpec {
+  std::string preset = "default";  // preview | default | fine (applied before the file's keys)
+  SpecimenSpec specimen;
+  BondsSpec bonds;
+  ContactsSpec contacts;
+  ToolSpec tool;
+  CutSpec cut;
+  NumericsSpec numerics;
+  OutputSpec output;
+  ProbesSpec probes;
+};
+
+}  // namespace chipdem
