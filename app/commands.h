@@ -1,0 +1,18 @@
+#pragma once
+// Each subcommand lives in its own file and registers itself on the top-level CLI11 app.
+// The callback returns the process exit code (see exit_codes.h).
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace chipdem::app {
+
+using CommandAction = std::function<int()>;
+
+// Registers `chipdem run`; the returned action runs when that subcommand was chosen.
+CommandAction registerRunCommand(CLI::App& app);
+#ifdef CHIPDEM_HAVE_RENDER
+CommandAction registerRenderCommand(CLI::App& app);
+CommandAction registerPlotCommand(CLI::App& app);
+#endif
+
+}  // namespace chipdem::app

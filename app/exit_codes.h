@@ -1,0 +1,12 @@
+#pragma once
+namespace chipdem::app {
+// Process exit codes shared by all subcommands.
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitDiffers = 1,         // compare: something differs
+  kExitBadInput = 2,        // bad scene, option or input file
+  kExitSimulationFailed = 3,// the engine stopped on a diagnostic (NaN, overlap, energy)
+  kExitIoError = 4,         // could not write outputs
+  kExitInterrupted = 130,   // SIGINT/SIGTERM: outputs closed cleanly
+};
+}  // namespace chipdem::app

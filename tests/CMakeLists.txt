@@ -1,0 +1,19 @@
+include(GoogleTest)
+find_package(GTest REQUIRED)
+
+# Engine tests: unit tests and physics (analytic) tests, one executable.
+file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/physics/*.cpp)
+add_executable(chipdem_tests ${ENGINE_TEST_SOURCES})
+target_link_libraries(chipdem_tests PRIVATE engine GTest::gtest GTest::gtest_main)
+target_compile_definitions(chipdem_tests PRIVATE
+  CHIPDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CHIPDEM_BINARY_DIR="${PROJECT_BINARY_DIR}")
+gtest_discover_tests(chipdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Command-line tests drive the real executable.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()
+if(CHIPDEM_BUILD_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt)
+  add_subdirectory(render)
+endif()
