@@ -1,0 +1,121 @@
+#include "engine/io/hdf5_handles.h"
+
+#include <cstdint>
+
+namespace chipdem::h5 {
+namespace {
+
+template <class T> hid_t nativeType();
+template <> hid_t nativeType<double>() { return H5T_NATIVE_DOUBLE; }
+template <> hid_t nativeType<float>() { return H5T_NATIVE_FLOAT; }
+template <> hid_t nativeType<std::int32_t>() { return H5T_NATIVE_INT32; }
+template <> hid_t nativeType<std::uint8_t>() { return H5T_NATIVE_UINT8; }
+
+Handle scalarSpace() { return Handle(check(H5Screate(H5S_SCALAR), "create dataspace"), H5Sclose); }
+
+Handle stringType(std::size_t length) {
+  Handle t(check(H5Tcopy(H5T_C_S1), "copy string type"), H5Tclose);
+  H5Tset_size(t, length > 0 ? length : 1);
+  H5Tset_strpad(t, H5T_STR_NULLTERM);
+  H5Tset_cset(t, H5T_CSET_UTF8);
+  return t;
+}
+
+}  // namespace
+
+Handle createGroup(hid_t parent, const std::string& name) {
+  return Handle(check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                      "create group " + name),
+                H5Gclose);
+}
+
+void writeAttribute(hid_t obj, const std::string& name, double value) {
+  Handle space = scalarSpace();
+  Handle a(check(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT),
+                 "create attribute " + name),
+           H5Aclose);
+  check(H5Awrite(a, H5T_NATIVE_DOUBLE, &value), "write attribute", name);
+}
+
+void writeAttribute(hid_t obj, const std::string& name, long value) {
+  Handle space = scalarSpace();
+  const std::int64_t v = value;
+  Handle a(check(H5Acreate2(obj, name.c_str(), H5T_NATIVE_INT64, space, H5P_DEFAULT, H5P_DEFAULT),
+                 "create attribute " + name),
+           H5Aclose);
+  check(H5Awrite(a, H5T_NATIVE_INT64, &v), "write attribute", name);
+}
+
+void writeAttribute(hid_t obj, const std::string& name, const std::string& value) {
+  Handle space = scalarSpace();
+  Handle type = stringType(value.size() + 1);
+  Handle a(check(H5Acreate2(obj, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT),
+                 "create attribute " + name),
+           H5Aclose);
+  check(H5Awrite(a, type, value.c_str()), "write attribute", name);
+}
+
+void writeAttribute(hid_t obj, const std::string& name, const std::vector<double>& values) {
+  const hsize_t dims[1] = {values.size()};
+  Handle space(check(H5Screate_simple(1, dims, nullptr), "create dataspace"), H5Sclose);
+  Handle a(check(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT),
+                 "create attribute " + name),
+           H5Aclose);
+  check(H5Awrite(a, H5T_NATIVE_DOUBLE, values.data()), "write attribute", name);
+}
+
+void writeString(hid_t parent, const std::string& name, const std::string& value) {
+  Handle space = scalarSpace();
+  Handle type = stringType(value.size() + 1);
+  Handle d(check(H5Dcreate2(parent, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                 "create dataset " + name),
+           H5Dclose);
+  check(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, value.c_str()), "write", name);
+}
+
+template <class T>
+void writeDataset(hid_t parent, const std::string& name, const std::vector<T>& data,
+                  std::size_t columns) {
+  const hsize_t dims[2] = {data.size() / columns, columns};
+  Handle space(check(H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr), "create dataspace"),
+               H5Sclose);
+  Handle d(check(H5Dcreate2(parent, name.c_str(), nativeType<T>(), space, H5P_DEFAULT,
+                            H5P_DEFAULT, H5P_DEFAULT),
+                 "create dataset " + name),
+           H5Dclose);
+  if (!data.empty())
+    check(H5Dwrite(d, nativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write", name);
+}
+template void writeDataset<double>(hid_t, const std::string&, const std::vector<double>&, std::size_t);
+template void writeDataset<float>(hid_t, const std::string&, const std::vector<float>&, std::size_t);
+template void writeDataset<std::int32_t>(hid_t, const std::string&, const std::vector<std::int32_t>&, std::size_t);
+template void writeDataset<std::uint8_t>(hid_t, const std::string&, const std::vector<std::uint8_t>&, std::size_t);
+
+void createExtendible(hid_t parent, const std::string& name) {
+  const hsize_t dims[1] = {0}, max_dims[1] = {H5S_UNLIMITED}, chunk[1] = {1024};
+  Handle space(check(H5Screate_simple(1, dims, max_dims), "create dataspace"), H5Sclose);
+  Handle props(check(H5Pcreate(H5P_DATASET_CREATE), "create properties"), H5Pclose);
+  H5Pset_chunk(props, 1, chunk);
+  Handle d(check(H5Dcreate2(parent, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, props,
+                            H5P_DEFAULT),
+                 "create dataset " + name),
+           H5Dclose);
+}
+
+void appendDoubles(hid_t parent, const std::string& name, const std::vector<double>& values) {
+  if (values.empty()) return;
+  Handle d(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "open dataset " + name), H5Dclose);
+  Handle old_space(check(H5Dget_space(d), "get dataspace of " + name), H5Sclose);
+  hsize_t old_size[1];
+  H5Sget_simple_extent_dims(old_space, old_size, nullptr);
+  const hsize_t new_size[1] = {old_size[0] + values.size()};
+  check(H5Dset_extent(d, new_size), "extend", name);
+  Handle file_space(check(H5Dget_space(d), "get dataspace of " + name), H5Sclose);
+  const hsize_t start[1] = {old_size[0]}, count[1] = {values.size()};
+  H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr);
+  Handle mem_space(check(H5Screate_simple(1, count, nullptr), "create dataspace"), H5Sclose);
+  check(H5Dwrite(d, H5T_NATIVE_DOUBLE, mem_space, file_space, H5P_DEFAULT, values.data()),
+        "append to", name);
+}
+
+}  // namespace chipdem::h5

@@ -1,0 +1,58 @@
+#pragma once
+// RAII ownership of HDF5 identifiers and small helpers shared by the writer.
+#include <hdf5.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace chipdem::h5 {
+
+class IoError : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle() = default;
+  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  Handle(Handle&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = -1; }
+  Handle& operator=(Handle&& o) noexcept {
+    if (this != &o) { reset(); id_ = o.id_; closer_ = o.closer_; o.id_ = -1; }
+    return *this;
+  }
+  ~Handle() { reset(); }
+  void reset() { if (id_ >= 0 && closer_) closer_(id_); id_ = -1; }
+  hid_t get() const { return id_; }
+  operator hid_t() const { return id_; }
+
+ private:
+  hid_t id_ = -1;
+  Closer closer_ = nullptr;
+};
+
+inline hid_t check(hid_t id, const std::string& what) {
+  if (id < 0) throw IoError("HDF5: cannot " + what);
+  return id;
+}
+inline void check(herr_t status, const char* what, const std::string& name) {
+  if (status < 0) throw IoError(std::string("HDF5: cannot ") + what + " " + name);
+}
+
+Handle createGroup(hid_t parent, const std::string& name);
+void writeAttribute(hid_t obj, const std::string& name, double value);
+void writeAttribute(hid_t obj, const std::string& name, long value);
+void writeAttribute(hid_t obj, const std::string& name, const std::string& value);
+void writeAttribute(hid_t obj, const std::string& name, const std::vector<double>& values);
+void writeString(hid_t parent, const std::string& name, const std::string& value);
+template <class T>
+void writeDataset(hid_t parent, const std::string& name, const std::vector<T>& data,
+                  std::size_t columns = 1);
+// 1-D extendible f64 dataset, chunked; appendDoubles grows it.
+void createExtendible(hid_t parent, const std::string& name);
+void appendDoubles(hid_t parent, const std::string& name, const std::vector<double>& values);
+
+}  // namespace chipdem::h5

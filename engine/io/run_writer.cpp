@@ -1,0 +1,276 @@
+#include "engine/io/run_writer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+
+namespace chipdem {
+
+using h5::Handle;
+using h5::writeAttribute;
+
+const char* runStatusName(RunStatus s) {
+  switch (s) {
+    case RunStatus::Completed: return "completed";
+    case RunStatus::Interrupted: return "interrupted";
+    case RunStatus::Failed: return "failed";
+  }
+  return "?";
+}
+
+namespace {
+const char* kSampleSeries[] = {"time_s", "cut_length_mm", "F_c_N_per_mm", "F_t_N_per_mm"};
+const char* kEnergySeries[] = {"time_s", "kinetic_J_per_mm", "bond_J_per_mm", "contact_J_per_mm",
+                               "damping_dissipated_J_per_mm", "friction_dissipated_J_per_mm",
+                               "fracture_dissipated_J_per_mm", "tool_work_J_per_mm",
+                               "balance_error"};
+}  // namespace
+
+RunWriter::RunWriter(const std::string& path) : path_(path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors surface as IoError, not stderr dumps
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (id < 0) throw h5::IoError("cannot create " + path + " (is the folder writable?)");
+  file_ = Handle(id, H5Fclose);
+}
+
+void RunWriter::writeStatic(const SceneRecord& scene, const CuttingSetup& setup,
+                            const SceneSpec& spec) {
+  const CuttingGeometry& g = setup.geometry;
+  per_mm_ = 1e-3 / g.thickness;
+  writeAttribute(file_, "format", std::string("chipdem-run"));
+  writeAttribute(file_, "format_version", 1L);
+  writeAttribute(file_, "program_version", std::string(CHIPDEM_VERSION));
+  {
+    Handle s = h5::createGroup(file_, "scene");
+    h5::writeString(s, "resolved_toml", scene.resolved_toml);
+    writeAttribute(s, "source", scene.source);
+    writeAttribute(s, "preset", scene.preset);
+  }
+  {
+    Handle geo = h5::createGroup(file_, "geometry");
+    writeAttribute(geo, "workpiece_width_m", g.workpiece_width);
+    writeAttribute(geo, "workpiece_height_m", g.workpiece_height);
+    writeAttribute(geo, "thickness_m", g.thickness);
+    writeAttribute(geo, "machined_surface_y_m", g.machined_surface_y);
+    writeAttribute(geo, "depth_of_cut_m", g.depth_of_cut);
+    writeAttribute(geo, "cut_length_m", g.cut_length);
+    writeAttribute(geo, "disc_diameter_m", g.disc_diameter);
+    writeAttribute(geo, "fibre_orientation_deg", spec.specimen.fibre_orientation_deg);
+    writeAttribute(geo, "rake_angle_deg", spec.tool.rake_angle_deg);
+    writeAttribute(geo, "clearance_angle_deg", spec.tool.clearance_angle_deg);
+    writeAttribute(geo, "edge_radius_m", spec.tool.edge_radius_um * 1e-6);
+    writeAttribute(geo, "cutting_speed_m_per_s", g.cutting_speed);
+    writeAttribute(geo, "time_step_s", setup.params.time_step);
+  }
+  const ParticleArrays& p = setup.world.particles;
+  {
+    Handle grp = h5::createGroup(file_, "particles");
+    h5::writeDataset(grp, "radius_m", p.radius);
+    h5::writeDataset(grp, "kind", p.kind);
+    h5::writeDataset(grp, "clamped", p.clamped);
+    std::vector<double> xy(2 * p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) { xy[2 * i] = p.x[i]; xy[2 * i + 1] = p.y[i]; }
+    h5::writeDataset(grp, "initial_position_m", xy, 2);
+  }
+  {
+    Handle tool = h5::createGroup(file_, "tool");
+    std::vector<double> outline;
+    for (const Vec2& v : setup.world.tool.shape->outline(32)) {
+      outline.push_back(v.x());
+      outline.push_back(v.y());
+    }
+    h5::writeDataset(tool, "outline_m", outline, 2);
+    h5::createExtendible(tool, "time_s");
+    h5::createExtendible(tool, "position_x_m");
+    h5::createExtendible(tool, "position_y_m");
+  }
+  {
+    Handle forces = h5::createGroup(file_, "forces");
+    for (const char* name : kSampleSeries) h5::createExtendible(forces, name);
+    Handle energy = h5::createGroup(file_, "energy");
+    for (const char* name : kEnergySeries) h5::createExtendible(energy, name);
+    Handle frames = h5::createGroup(file_, "frames");
+    writeAttribute(frames, "count", 0L);
+  }
+  flush();
+}
+
+void RunWriter::addSample(const SampleRecord& s) { pending_.push_back(s); }
+
+void RunWriter::flushSamples() {
+  if (pending_.empty()) return;
+  auto column = [&](auto get) {
+    std::vector<double> v;
+    v.reserve(pending_.size());
+    for (const SampleRecord& s : pending_) v.push_back(get(s));
+    return v;
+  };
+  const double k = per_mm_;
+  Handle forces(H5Gopen2(file_, "forces", H5P_DEFAULT), H5Gclose);
+  h5::appendDoubles(forces, "time_s", column([](auto& s) { return s.time_s; }));
+  h5::appendDoubles(forces, "cut_length_mm", column([](auto& s) { return s.cut_length_mm; }));
+  h5::appendDoubles(forces, "F_c_N_per_mm", column([](auto& s) { return s.F_c_N_per_mm; }));
+  h5::appendDoubles(forces, "F_t_N_per_mm", column([](auto& s) { return s.F_t_N_per_mm; }));
+  Handle tool(H5Gopen2(file_, "tool", H5P_DEFAULT), H5Gclose);
+  h5::appendDoubles(tool, "time_s", column([](auto& s) { return s.time_s; }));
+  h5::appendDoubles(tool, "position_x_m", column([](auto& s) { return s.tool_position.x(); }));
+  h5::appendDoubles(tool, "position_y_m", column([](auto& s) { return s.tool_position.y(); }));
+  Handle e(H5Gopen2(file_, "energy", H5P_DEFAULT), H5Gclose);
+  h5::appendDoubles(e, "time_s", column([](auto& s) { return s.time_s; }));
+  h5::appendDoubles(e, "kinetic_J_per_mm", column([&](auto& s) { return k * s.energy.kinetic; }));
+  h5::appendDoubles(e, "bond_J_per_mm", column([&](auto& s) { return k * s.energy.bond; }));
+  h5::appendDoubles(e, "contact_J_per_mm", column([&](auto& s) { return k * s.energy.contact; }));
+  h5::appendDoubles(e, "damping_dissipated_J_per_mm",
+                    column([&](auto& s) { return k * s.energy.damping_dissipated; }));
+  h5::appendDoubles(e, "friction_dissipated_J_per_mm",
+                    column([&](auto& s) { return k * s.energy.friction_dissipated; }));
+  h5::appendDoubles(e, "fracture_dissipated_J_per_mm",
+                    column([&](auto& s) { return k * s.energy.fracture_dissipated; }));
+  h5::appendDoubles(e, "tool_work_J_per_mm", column([&](auto& s) { return k * s.energy.tool_work; }));
+  h5::appendDoubles(e, "balance_error", column([](auto& s) { return s.balance_error; }));
+  pending_.clear();
+}
+
+void RunWriter::writeFrame(const World& w, double time_s, long step, double cut_length_m,
+                           double F_c, double F_t) {
+  const ParticleArrays& p = w.particles;
+  const std::size_t n = p.size();
+  char name[32];
+  std::snprintf(name, sizeof name, "frames/%06ld", frames_);
+  Handle g = h5::createGroup(file_, name);
+  writeAttribute(g, "time_s", time_s);
+  writeAttribute(g, "step", step);
+  writeAttribute(g, "cut_length_m", cut_length_m);
+  writeAttribute(g, "F_c_N_per_mm", F_c);
+  writeAttribute(g, "F_t_N_per_mm", F_t);
+  writeAttribute(g, "tool_position_m", std::vector<double>{w.tool.position.x(), w.tool.position.y()});
+  std::vector<double> xy(2 * n);
+  std::vector<float> vel(2 * n), damage(n), stress(n, 0.0f);
+  for (std::size_t i = 0; i < n; ++i) {
+    xy[2 * i] = p.x[i];
+    xy[2 * i + 1] = p.y[i];
+    vel[2 * i] = static_cast<float>(p.vx[i]);
+    vel[2 * i + 1] = static_cast<float>(p.vy[i]);
+    damage[i] = p.bonds_initial[i] ? float(p.bonds_broken[i]) / float(p.bonds_initial[i]) : 0.0f;
+    double s = 0;
+    for (std::int32_t e = w.bond_offset[i]; e < w.bond_offset[i + 1]; ++e) {
+      const std::int32_t b = w.bond_incidence[e] >> 1;
+      if (!w.bonds.broken[b]) s = std::max(s, w.bonds.max_normal_stress[b]);
+    }
+    stress[i] = static_cast<float>(s * 1e-6);
+  }
+  h5::writeDataset(g, "position_m", xy, 2);
+  h5::writeDataset(g, "rotation_rad", p.rotation);
+  h5::writeDataset(g, "velocity_m_per_s", vel, 2);
+  h5::writeDataset(g, "damage", damage);
+  h5::writeDataset(g, "stress_MPa", stress);
+  ++frames_;
+  frame_times_.push_back(time_s);
+  {
+    Handle frames(H5Gopen2(file_, "frames", H5P_DEFAULT), H5Gclose);
+    H5Adelete(frames, "count");
+    writeAttribute(frames, "count", frames_);
+  }
+  flush();
+}
+
+void RunWriter::writeBonds(const BondArrays& b) {
+  Handle g = h5::createGroup(file_, "bonds");
+  h5::writeDataset(g, "i", b.i);
+  h5::writeDataset(g, "j", b.j);
+  h5::writeDataset(g, "type", b.type);
+  h5::writeDataset(g, "broken_time_s", b.broken_time);
+  h5::writeDataset(g, "failure_mode", b.failure_mode);
+}
+
+void RunWriter::writeContour(const ContourAccumulator& c, double duration_s, double thickness_m) {
+  Handle tool(H5Gopen2(file_, "tool", H5P_DEFAULT), H5Gclose);
+  Handle g = h5::createGroup(tool, "contour");
+  std::vector<double> s, pressure, shear, abrasion;
+  const double area = c.bin_width * thickness_m;
+  for (std::size_t k = 0; k < c.bins(); ++k) {
+    s.push_back(c.binCentre(k));
+    const double t = duration_s > 0 ? duration_s : 1;
+    pressure.push_back(c.normal_impulse[k] / t / area * 1e-6);
+    shear.push_back(c.tangential_impulse[k] / t / area * 1e-6);
+    abrasion.push_back(c.friction_work[k] / area);
+  }
+  h5::writeDataset(g, "s_m", s);
+  h5::writeDataset(g, "normal_pressure_MPa", pressure);
+  h5::writeDataset(g, "shear_stress_MPa", shear);
+  h5::writeDataset(g, "abrasion_index_J_per_m2", abrasion);
+}
+
+void RunWriter::writeSummary(const RunSummary& r) {
+  flushSamples();
+  Handle g = h5::createGroup(file_, "summary");
+  writeAttribute(g, "status", std::string(runStatusName(r.status)));
+  writeAttribute(g, "message", r.message);
+  writeAttribute(g, "mean_F_c_N_per_mm", r.mean_F_c_N_per_mm);
+  writeAttribute(g, "std_F_c_N_per_mm", r.std_F_c_N_per_mm);
+  writeAttribute(g, "mean_F_t_N_per_mm", r.mean_F_t_N_per_mm);
+  writeAttribute(g, "std_F_t_N_per_mm", r.std_F_t_N_per_mm);
+  writeAttribute(g, "steady_samples", r.steady_samples);
+  writeAttribute(g, "bonds_broken", r.bonds_broken);
+  writeAttribute(g, "bonds_broken_fibre", r.bonds_broken_fibre);
+  writeAttribute(g, "bonds_broken_matrix", r.bonds_broken_matrix);
+  writeAttribute(g, "bonds_broken_interface", r.bonds_broken_interface);
+  writeAttribute(g, "bonds_broken_tensile", r.bonds_broken_tensile);
+  writeAttribute(g, "bonds_broken_shear", r.bonds_broken_shear);
+  writeAttribute(g, "particles", r.particles);
+  writeAttribute(g, "bonds", r.bonds);
+  writeAttribute(g, "steps", r.steps);
+  writeAttribute(g, "time_step_s", r.time_step_s);
+  writeAttribute(g, "simulated_time_s", r.simulated_time_s);
+  writeAttribute(g, "wall_time_s", r.wall_time_s);
+  writeAttribute(g, "particle_steps_per_s", r.particle_steps_per_s);
+  writeAttribute(g, "energy_balance_error", r.energy_balance_error);
+  writeAttribute(g, "mass_scaling_factor", r.mass_scaling_factor);
+  writeAttribute(g, "chip_particles", r.chip_particles);
+  flush();
+}
+
+void RunWriter::flush() {
+  flushSamples();
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+}
+
+void writeXdmf(const std::string& xdmf_path, const std::string& h5_name, long n,
+               const std::vector<double>& times) {
+  const std::string tmp = xdmf_path + ".tmp";
+  {
+    std::ofstream x(tmp);
+    x << std::setprecision(17);
+    x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+      << "  <Grid Name=\"frames\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      char frame[16];
+      std::snprintf(frame, sizeof frame, "%06zu", k);
+      const std::string base = h5_name + ":/frames/" + frame + "/";
+      auto item = [&](const char* ds, int cols, const char* prec, const char* type = "Float") {
+        std::ostringstream s;
+        s << "<DataItem Dimensions=\"" << n << (cols > 1 ? " " + std::to_string(cols) : "")
+          << "\" NumberType=\"" << type << "\" Precision=\"" << prec
+          << "\" Format=\"HDF\">" << base << ds << "</DataItem>";
+        return s.str();
+      };
+      x << "   <Grid Name=\"frame_" << frame << "\" GridType=\"Uniform\">\n"
+        << "    <Time Value=\"" << times[k] << "\"/>\n"
+        << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
+        << "    <Geometry GeometryType=\"XY\">" << item("position_m", 2, "8") << "</Geometry>\n";
+      const char* scalars[][2] = {{"rotation_rad", "8"}, {"damage", "4"}, {"stress_MPa", "4"}};
+      for (auto& sc : scalars)
+        x << "    <Attribute Name=\"" << sc[0] << "\" AttributeType=\"Scalar\" Center=\"Node\">"
+          << item(sc[0], 1, sc[1]) << "</Attribute>\n";
+      x << "    <Attribute Name=\"radius_m\" AttributeType=\"Scalar\" Center=\"Node\">"
+        << "<DataItem Dimensions=\"" << n << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+        << h5_name << ":/particles/radius_m</DataItem></Attribute>\n";
+      x << "   </Grid>\n";
+    }
+    x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  }
+  std::rename(tmp.c_str(), xdmf_path.c_str());
+}
+
+}  // namespace chipdem

@@ -1,0 +1,54 @@
+#pragma once
+// Writes run.h5 (docs/run-h5-format.md) incrementally: static data first, then frames and
+// samples, flushed after each frame so an interrupted run leaves a readable file.
+#include <string>
+#include <vector>
+
+#include "engine/io/hdf5_handles.h"
+#include "engine/run/cutting_setup.h"
+#include "engine/run/run_summary.h"
+
+namespace chipdem {
+
+struct SceneRecord {
+  std::string resolved_toml, source, preset;
+};
+
+struct SampleRecord {
+  double time_s, cut_length_mm, F_c_N_per_mm, F_t_N_per_mm;
+  Vec2 tool_position;
+  EnergySnapshot energy;  // J (per the model's thickness); written per mm of width
+  double balance_error;
+};
+
+class RunWriter {
+ public:
+  // Creates (or truncates) `path`; throws h5::IoError naming the path.
+  explicit RunWriter(const std::string& path);
+  void writeStatic(const SceneRecord& scene, const CuttingSetup& setup, const SceneSpec& spec);
+  void addSample(const SampleRecord& s);
+  void writeFrame(const World& world, double time_s, long step, double cut_length_m,
+                  double F_c, double F_t);
+  void writeBonds(const BondArrays& bonds);
+  void writeContour(const ContourAccumulator& contour, double duration_s, double thickness_m);
+  void writeSummary(const RunSummary& summary);
+  void flush();
+  long frames() const { return frames_; }
+  const std::vector<double>& frameTimes() const { return frame_times_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  void flushSamples();
+  std::string path_;
+  h5::Handle file_;
+  long frames_ = 0;
+  double per_mm_ = 1;  // converts per-thickness quantities to per-mm-of-width
+  std::vector<double> frame_times_;
+  std::vector<SampleRecord> pending_;
+};
+
+// ParaView/VisIt description of the frames of `h5_name` (a path relative to the xdmf file).
+void writeXdmf(const std::string& xdmf_path, const std::string& h5_name, long particles,
+               const std::vector<double>& frame_times);
+
+}  // namespace chipdem

@@ -1,0 +1,85 @@
+#pragma once
+// 2-D Euler-Bernoulli cohesive beam between two particle centres (after Andre et al. 2012).
+// Kinematics: stretch dL = L - L0; bond rotation phi from the rest direction; end rotations
+// psi_k = theta_k - phi. Elastic energy
+//   U = 1/2 (EA/L0) dL^2 + (EI/L0) (2 psi_i^2 + 2 psi_i psi_j + 2 psi_j^2),
+// and every force and torque below is minus its gradient, so the law conserves energy and
+// angular momentum exactly. Damping is Kelvin-Voigt: each generalised strain s is replaced by
+// s + tau ds/dt in the forces only (energy and stress use the elastic part).
+#include <cmath>
+
+#include "engine/model/bond_arrays.h"
+#include "engine/model/vec2.h"
+
+namespace chipdem {
+
+struct BeamBondInput {
+  Vec2 rel_position;   // x_j - x_i
+  Vec2 rel_velocity;   // v_j - v_i
+  double theta_i, theta_j, omega_i, omega_j;
+  Vec2 rest_dir;       // unit, i -> j at rest
+  double rest_length;
+};
+
+struct BeamBondResult {
+  Vec2 force_on_j;        // i receives -force_on_j
+  double torque_i, torque_j;
+  double max_normal_stress;  // Pa: axial + bending, tension positive
+  double shear_stress;       // Pa: peak of the rectangular section, 3V/(2A)
+  double energy;             // J, elastic
+  double dissipation_power;  // W, >= 0
+};
+
+inline BeamBondResult evaluateBeamBond(const BeamBondInput& in, const BeamSection& s,
+                                       double damping_time) {
+  const double L = in.rel_position.norm();
+  const Vec2 e = in.rel_position / L;
+  const Vec2 e_perp = perp(e);
+  const double L0 = in.rest_length;
+  const double phi = std::atan2(cross(in.rest_dir, e), in.rest_dir.dot(e));
+  const double phi_rate = in.rel_velocity.dot(e_perp) / L;
+  const double stretch = L - L0;
+  const double stretch_rate = in.rel_velocity.dot(e);
+  const double psi_i = in.theta_i - phi, psi_j = in.theta_j - phi;
+  const double psi_i_rate = in.omega_i - phi_rate, psi_j_rate = in.omega_j - phi_rate;
+
+  const double k_axial = s.youngs_modulus * s.area() / L0;
+  const double k_bend = s.youngs_modulus * s.secondMoment() / L0;
+  const double tau = damping_time;
+
+  const double axial_elastic = k_axial * stretch;
+  const double moment_i_elastic = k_bend * (4 * psi_i + 2 * psi_j);
+  const double moment_j_elastic = k_bend * (2 * psi_i + 4 * psi_j);
+  const double axial = axial_elastic + tau * k_axial * stretch_rate;
+  const double moment_i = moment_i_elastic + tau * k_bend * (4 * psi_i_rate + 2 * psi_j_rate);
+  const double moment_j = moment_j_elastic + tau * k_bend * (2 * psi_i_rate + 4 * psi_j_rate);
+
+  BeamBondResult r;
+  r.force_on_j = -axial * e + ((moment_i + moment_j) / L) * e_perp;
+  r.torque_i = -moment_i;
+  r.torque_j = -moment_j;
+  const double half_width = 0.5 * s.width;
+  const double bending_stress =
+      std::max(std::abs(moment_i_elastic), std::abs(moment_j_elastic)) * half_width /
+      s.secondMoment();
+  r.max_normal_stress = axial_elastic / s.area() + bending_stress;
+  const double shear_force = (moment_i_elastic + moment_j_elastic) / L0;
+  r.shear_stress = 1.5 * std::abs(shear_force) / s.area();
+  r.energy = 0.5 * k_axial * stretch * stretch +
+             2 * k_bend * (psi_i * psi_i + psi_i * psi_j + psi_j * psi_j);
+  r.dissipation_power =
+      tau * (k_axial * stretch_rate * stretch_rate +
+             4 * k_bend * (psi_i_rate * psi_i_rate + psi_i_rate * psi_j_rate +
+                           psi_j_rate * psi_j_rate));
+  return r;
+}
+
+// The failure rule: the largest normal stress reaching the tensile strength, or the shear
+// stress reaching the shear strength; tensile is reported first when both are reached.
+inline FailureMode beamFailure(const BeamBondResult& r, const BeamSection& s) {
+  if (r.max_normal_stress >= s.tensile_strength) return FailureMode::Tensile;
+  if (r.shear_stress >= s.shear_strength) return FailureMode::Shear;
+  return FailureMode::Intact;
+}
+
+}  // namespace chipdem

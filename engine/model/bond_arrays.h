@@ -1,0 +1,49 @@
+#pragma once
+// Bonds (cohesive beams between particle centres), one array per property.
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace chipdem {
+
+enum class BondType : std::uint8_t { Fibre = 0, Matrix = 1, Interface = 2 };
+inline constexpr int kBondTypeCount = 3;
+const char* bondTypeName(BondType t);  // "fibre", "matrix", "interface"
+
+enum class FailureMode : std::uint8_t { Intact = 0, Tensile = 1, Shear = 2 };
+
+// Section and strength of one bond type, SI.
+struct BeamSection {
+  double youngs_modulus = 0;     // Pa
+  double width = 0;              // m (in-plane beam width b)
+  double thickness = 0;          // m (out of plane)
+  double tensile_strength = 0;   // Pa
+  double shear_strength = 0;     // Pa
+  double area() const { return width * thickness; }
+  double secondMoment() const { return thickness * width * width * width / 12.0; }
+};
+
+struct BondArrays {
+  std::vector<std::int32_t> i, j;
+  std::vector<std::uint8_t> type;       // BondType
+  std::vector<double> rest_length;      // m
+  std::vector<double> rest_dir_x, rest_dir_y;  // unit vector i -> j at t = 0
+  std::vector<std::uint8_t> broken;     // 1 once failed (irreversible)
+  std::vector<std::uint8_t> failure_mode;
+  std::vector<double> broken_time;      // s, NaN while intact
+  // Written by the bond phase every step, read by the gather phase.
+  std::vector<double> force_x, force_y;  // force on j (i gets the opposite)
+  std::vector<double> torque_i, torque_j;
+  std::vector<double> max_normal_stress;  // Pa, of the last evaluation
+  std::vector<double> dissipation_power;  // W, damping in the bond
+
+  std::array<BeamSection, kBondTypeCount> sections;
+  std::array<double, kBondTypeCount> damping_time_by_type{};
+
+  std::size_t size() const { return i.size(); }
+  std::size_t add(std::int32_t a, std::int32_t b, BondType t, double length, double dir_x,
+                  double dir_y);
+};
+
+}  // namespace chipdem

@@ -1,0 +1,27 @@
+#pragma once
+// Candidate contact pairs (Verlet list with a skin) and their tangential history.
+// Pairs are sorted by (i, j), i < j, so history can be carried across rebuilds by a merge and
+// the order never depends on the cell layout or the thread count.
+#include <cstdint>
+#include <vector>
+
+namespace chipdem {
+
+struct PairList {
+  std::vector<std::int32_t> i, j;
+  std::vector<std::int32_t> bond;      // bond joining the pair, -1 if none
+  std::vector<double> spring;          // tangential spring xi, m
+  // Written by the contact phase each step.
+  std::vector<double> force_x, force_y;   // on j (i gets the opposite)
+  std::vector<double> torque_i, torque_j;
+  std::vector<double> damping_power;      // W
+  std::vector<double> friction_work;      // J in this step
+  // Gather index: for particle p, entries [offset[p], offset[p+1]) of `incidence`,
+  // each 2*pair + (0 if p is i, 1 if p is j).
+  std::vector<std::int32_t> offset, incidence;
+
+  std::size_t size() const { return i.size(); }
+  void resizeOutputs();
+};
+
+}  // namespace chipdem

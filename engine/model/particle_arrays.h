@@ -1,0 +1,43 @@
+#pragma once
+// Particle state, one array per property (structure of arrays). SI units throughout.
+#include <cstdint>
+#include <vector>
+
+namespace chipdem {
+
+enum class ParticleKind : std::uint8_t { Fibre = 0, Matrix = 1 };
+
+struct ParticleArrays {
+  // Kinematics.
+  std::vector<double> x, y;            // m
+  std::vector<double> vx, vy;          // m/s
+  std::vector<double> rotation;        // rad, since t = 0
+  std::vector<double> omega;           // rad/s
+  // Forces gathered in the current step.
+  std::vector<double> fx, fy;          // N
+  std::vector<double> torque;          // N m
+  // External loads (tests, virtual material tests).
+  std::vector<double> fx_external, fy_external, torque_external;
+  // Static properties.
+  std::vector<double> radius;          // m
+  std::vector<double> mass;            // kg (mass scaling included)
+  std::vector<double> inv_mass;        // 1/kg, 0 when clamped
+  std::vector<double> inv_inertia;     // 1/(kg m^2), 0 when clamped
+  std::vector<std::uint8_t> kind;      // ParticleKind
+  std::vector<std::uint8_t> clamped;   // 1: held fixed
+  // Damage bookkeeping.
+  std::vector<std::uint8_t> bonds_initial;
+  std::vector<std::uint8_t> bonds_broken;
+  // Per-particle energy accounts (deterministic: summed in index order when sampled).
+  std::vector<double> damping_dissipated;   // J
+  std::vector<double> friction_dissipated;  // J
+
+  std::size_t size() const { return x.size(); }
+
+  // Appends a disc at rest; mass from density (kg/m^3), radius and out-of-plane thickness.
+  std::size_t add(double px, double py, double r, double density, double thickness,
+                  ParticleKind k);
+  void setClamped(std::size_t i, bool is_clamped);
+};
+
+}  // namespace chipdem

@@ -1,0 +1,181 @@
+#include "engine/run/cutting_run.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "engine/io/run_writer.h"
+#include "engine/probes/steady_state.h"
+#include "engine/run/cutting_setup.h"
+#include "engine/run/diagnostics.h"
+#include "engine/run/progress.h"
+
+namespace chipdem {
+namespace {
+
+struct ForceSeries {
+  std::vector<double> cut_length_mm, F_c, F_t;
+};
+
+// Sums the tool reaction over the steps of one sample interval.
+struct SampleAccumulator {
+  double F_c = 0, F_t = 0;
+  long steps = 0;
+  void add(const Vec2& force_on_tool) {
+    F_c += -force_on_tool.x();  // opposing the tool's motion (+x)
+    F_t += force_on_tool.y();   // pushing the tool away from the machined surface
+    ++steps;
+  }
+};
+
+void countBroken(const BondArrays& b, RunSummary& s) {
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    if (!b.broken[k]) continue;
+    ++s.bonds_broken;
+    switch (static_cast<BondType>(b.type[k])) {
+      case BondType::Fibre: ++s.bonds_broken_fibre; break;
+      case BondType::Matrix: ++s.bonds_broken_matrix; break;
+      case BondType::Interface: ++s.bonds_broken_interface; break;
+    }
+    if (b.failure_mode[k] == static_cast<std::uint8_t>(FailureMode::Tensile)) ++s.bonds_broken_tensile;
+    if (b.failure_mode[k] == static_cast<std::uint8_t>(FailureMode::Shear)) ++s.bonds_broken_shear;
+  }
+}
+
+long chipParticles(const World& w, double surface_y) {
+  long n = 0;
+  for (std::size_t i = 0; i < w.particles.size(); ++i)
+    if (w.particles.y[i] > surface_y + w.particles.radius[i]) ++n;
+  return n;
+}
+
+long stepsPer(double interval_s, double dt) {
+  return std::max(1L, static_cast<long>(std::llround(interval_s / dt)));
+}
+
+}  // namespace
+
+RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
+  namespace fs = std::filesystem;
+  RunOutcome out;
+  out.h5_path = (fs::path(opt.out_dir) / "run.h5").string();
+  out.xdmf_path = (fs::path(opt.out_dir) / "run.xdmf").string();
+  auto info = [&](const std::string& s) { if (opt.info) opt.info(s); };
+
+  CuttingSetup setup = buildCuttingSetup(scene);
+  World& w = setup.world;
+  const CuttingGeometry& g = setup.geometry;
+  const double dt = setup.params.time_step;
+  {
+    std::ostringstream s;
+    s << w.particles.size() << " particles, " << w.bonds.size() << " bonds; critical step "
+      << setup.critical.time_step << " s x safety " << scene.numerics.time_step_safety_factor
+      << " -> time step " << dt << " s, " << setup.total_steps << " steps";
+    if (scene.numerics.mass_scaling_factor != 1)
+      s << "; mass scaling x" << scene.numerics.mass_scaling_factor;
+    info(s.str());
+  }
+
+  RunWriter writer(out.h5_path);
+  writer.writeStatic({opt.resolved_scene_toml, opt.scene_source, scene.preset}, setup, scene);
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  Simulation sim(w, setup.params);
+  const long sample_steps = stepsPer(scene.output.force_sample_interval_us * 1e-6, dt);
+  const long frame_steps = stepsPer(scene.output.frame_interval_us * 1e-6, dt);
+  const double per_mm = 1e-3 / g.thickness;
+  ForceSeries series;
+  SampleAccumulator acc;
+  double last_F_c = 0, last_F_t = 0, balance_error = 0;
+  RunSummary& sum = out.summary;
+  ProgressLine progress(opt.show_progress);
+
+  auto frame = [&] {
+    writer.writeFrame(w, sim.time(), sim.steps(), cutLengthAt(w.tool.position.x()), last_F_c, last_F_t);
+  };
+  auto sample = [&] {
+    last_F_c = acc.F_c / acc.steps / g.thickness * 1e-3;
+    last_F_t = acc.F_t / acc.steps / g.thickness * 1e-3;
+    acc = {};
+    const double cut_mm = cutLengthAt(w.tool.position.x()) * 1e3;
+    const EnergySnapshot e = sim.energy();
+    balance_error = e.balanceError(0.0);
+    series.cut_length_mm.push_back(cut_mm);
+    series.F_c.push_back(last_F_c);
+    series.F_t.push_back(last_F_t);
+    writer.addSample({sim.time(), cut_mm, last_F_c, last_F_t, w.tool.position, e, balance_error});
+    // The balance is meaningful once the tool has done work on the specimen.
+    const bool engaged = cut_mm * 1e-3 > 2 * g.disc_diameter && e.tool_work * per_mm > 0;
+    if (engaged && balance_error > scene.numerics.max_energy_balance_error) {
+      std::ostringstream s;
+      s << "energy balance error " << balance_error << " exceeds numerics.max_energy_balance_error = "
+        << scene.numerics.max_energy_balance_error << " (tool work " << e.tool_work * per_mm
+        << " J/mm, stored " << e.stored() * per_mm << ", dissipated " << e.dissipated() * per_mm
+        << ")";
+      throw SimulationError(sim.steps(), -1, s.str());
+    }
+  };
+
+  frame();
+  try {
+    for (long k = 0; k < setup.total_steps; ++k) {
+      if (opt.stop_requested && opt.stop_requested->load(std::memory_order_relaxed)) {
+        sum.status = RunStatus::Interrupted;
+        sum.message = "interrupted by a signal at step " + std::to_string(sim.steps());
+        break;
+      }
+      sim.step();
+      acc.add(w.tool.force_on_tool);
+      if (sim.steps() % sample_steps == 0) sample();
+      if (sim.steps() % frame_steps == 0) frame();
+      if ((k & 255) == 0) {
+        std::ostringstream s;
+        s.precision(3);
+        s << "step " << sim.steps() << "/" << setup.total_steps << "  t = " << sim.time() * 1e6
+          << " us  cut = " << cutLengthAt(w.tool.position.x()) * 1e3 << " mm  F_c = " << last_F_c
+          << " N/mm";
+        progress.update(double(k) / setup.total_steps, s.str());
+      }
+    }
+    if (sum.status == RunStatus::Completed && sim.steps() % frame_steps != 0) frame();
+  } catch (const SimulationError& e) {
+    sum.status = RunStatus::Failed;
+    sum.message = e.what();
+  }
+  progress.finish();
+  if (acc.steps > 0) sample();
+
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const SeriesStats fc = steadyStats(series.cut_length_mm, series.F_c,
+                                     g.steady_state_from_cut * 1e3, g.cut_length * 1e3);
+  const SeriesStats ft = steadyStats(series.cut_length_mm, series.F_t,
+                                     g.steady_state_from_cut * 1e3, g.cut_length * 1e3);
+  sum.mean_F_c_N_per_mm = fc.mean;
+  sum.std_F_c_N_per_mm = fc.std_dev;
+  sum.mean_F_t_N_per_mm = ft.mean;
+  sum.std_F_t_N_per_mm = ft.std_dev;
+  sum.steady_samples = fc.samples;
+  countBroken(w.bonds, sum);
+  sum.particles = static_cast<long>(w.particles.size());
+  sum.bonds = static_cast<long>(w.bonds.size());
+  sum.steps = sim.steps();
+  sum.time_step_s = dt;
+  sum.simulated_time_s = sim.time();
+  sum.wall_time_s = wall;
+  sum.particle_steps_per_s = wall > 0 ? double(sum.particles) * sum.steps / wall : 0;
+  sum.energy_balance_error = balance_error;
+  sum.mass_scaling_factor = scene.numerics.mass_scaling_factor;
+  sum.chip_particles = chipParticles(w, g.workpiece_height);
+  sum.frames = writer.frames();
+  if (sum.status == RunStatus::Completed && fc.samples == 0)
+    sum.message = "no force sample in the steady part of the cut";
+
+  writer.writeBonds(w.bonds);
+  writer.writeContour(w.tool.contour, sim.time(), g.thickness);
+  writer.writeSummary(sum);
+  writeXdmf(out.xdmf_path, "run.h5", sum.particles, writer.frameTimes());
+  return out;
+}
+
+}  // namespace chipdem

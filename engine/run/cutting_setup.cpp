@@ -1,0 +1,123 @@
+#include "engine/run/cutting_setup.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "engine/specimen/lattice_builder.h"
+
+namespace chipdem {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+BeamSection sectionFrom(const BondTypeSpec& s, double diameter, double thickness) {
+  BeamSection b;
+  b.youngs_modulus = s.youngs_modulus_GPa * 1e9;
+  b.width = s.beam_width_ratio * diameter;
+  b.thickness = thickness;
+  b.tensile_strength = s.tensile_strength_MPa * 1e6;
+  b.shear_strength = s.shear_strength_MPa * 1e6;
+  return b;
+}
+
+ContactParams contactFrom(double modulus_GPa, double tangential_ratio, double damping,
+                          double friction, double thickness) {
+  ContactParams c;
+  c.normal_stiffness = modulus_GPa * 1e9 * thickness;
+  c.tangential_stiffness = tangential_ratio * c.normal_stiffness;
+  c.damping_ratio = damping;
+  c.friction_coefficient = friction;
+  return c;
+}
+
+ToolGeometry toolGeometryFrom(const ToolSpec& t) {
+  ToolGeometry g;
+  g.rake_angle_rad = t.rake_angle_deg * kDeg;
+  g.clearance_angle_rad = t.clearance_angle_deg * kDeg;
+  g.edge_radius = t.edge_radius_um * 1e-6;
+  g.rake_face_length = t.rake_face_length_mm * 1e-3;
+  g.flank_face_length = t.flank_face_length_mm * 1e-3;
+  return g;
+}
+
+// Kelvin-Voigt time constant giving damping ratio zeta on a bond's axial mode between two
+// discs of the lighter kind.
+double bondDampingTime(const BeamSection& s, double length, double light_mass, double zeta) {
+  const double k_axial = s.youngs_modulus * s.area() / length;
+  const double omega = std::sqrt(k_axial / (0.5 * light_mass));
+  return 2.0 * zeta / omega;
+}
+
+}  // namespace
+
+CuttingSetup buildCuttingSetup(const SceneSpec& scene) {
+  CuttingSetup out;
+  CuttingGeometry& g = out.geometry;
+  const double d = scene.specimen.disc_diameter_um * 1e-6;
+  g.disc_diameter = d;
+  g.thickness = d;  // results per unit width do not depend on it: mass and stiffness scale alike
+  g.depth_of_cut = scene.cut.depth_of_cut_mm * 1e-3;
+  g.cut_length = scene.cut.cut_length_mm * 1e-3;
+  g.workpiece_height = g.depth_of_cut + scene.specimen.margin_below_cut_mm * 1e-3;
+  g.workpiece_width = g.cut_length + scene.specimen.margin_ahead_mm * 1e-3;
+  g.machined_surface_y = g.workpiece_height - g.depth_of_cut;
+  g.cutting_speed = scene.cut.cutting_speed_m_per_s;
+  g.steady_state_from_cut = scene.probes.steady_state_start_fraction * g.cut_length;
+
+  World& w = out.world;
+  w.thickness = g.thickness;
+  const double mass_scale = scene.numerics.mass_scaling_factor;
+  LatticeSpec lattice;
+  lattice.disc_diameter = d;
+  lattice.fibre_orientation_rad = scene.specimen.fibre_orientation_deg * kDeg;
+  lattice.fibre_volume_fraction = scene.specimen.fibre_volume_fraction;
+  lattice.width = g.workpiece_width;
+  lattice.height = g.workpiece_height;
+  lattice.clamp_band = scene.specimen.clamp_band_um * 1e-6;
+  lattice.fibre_density = scene.specimen.fibre_density_kg_per_m3 * mass_scale;
+  lattice.matrix_density = scene.specimen.matrix_density_kg_per_m3 * mass_scale;
+  lattice.thickness = g.thickness;
+  buildLattice(lattice, w);
+  if (w.particles.size() == 0)
+    throw std::invalid_argument("the workpiece holds no disc: enlarge it or refine the discs");
+
+  const BondsSpec& bs = scene.bonds;
+  w.bonds.sections[static_cast<int>(BondType::Fibre)] = sectionFrom(bs.fibre, d, g.thickness);
+  w.bonds.sections[static_cast<int>(BondType::Matrix)] = sectionFrom(bs.matrix, d, g.thickness);
+  w.bonds.sections[static_cast<int>(BondType::Interface)] =
+      sectionFrom(bs.interface, d, g.thickness);
+  const double light_mass = *std::min_element(w.particles.mass.begin(), w.particles.mass.end());
+  for (int t = 0; t < kBondTypeCount; ++t)
+    w.bonds.damping_time_by_type[t] =
+        bondDampingTime(w.bonds.sections[t], d, light_mass, bs.damping_ratio);
+  w.finaliseBonds();
+
+  const ContactsSpec& cs = scene.contacts;
+  w.particle_contact = contactFrom(cs.normal_modulus_GPa, cs.tangential_stiffness_ratio,
+                                   cs.damping_ratio, cs.friction_coefficient, g.thickness);
+  const ToolSpec& ts = scene.tool;
+  w.tool.shape.emplace(toolGeometryFrom(ts));
+  w.tool.contact = contactFrom(ts.normal_modulus_GPa, ts.tangential_stiffness_ratio,
+                               ts.damping_ratio, ts.friction_coefficient, g.thickness);
+  // Start with the tool's foremost point (below the free surface) start_gap behind x = 0.
+  double lead = -1e300;
+  for (const Vec2& v : w.tool.shape->outline(48))
+    if (v.y() <= g.depth_of_cut) lead = std::max(lead, v.x());
+  g.tool_start_x = -scene.cut.start_gap_um * 1e-6 - lead;
+  w.tool.position = Vec2(g.tool_start_x, g.machined_surface_y);
+  w.tool.velocity = Vec2(g.cutting_speed, 0);
+  w.tool.contour.reset(w.tool.shape->flankEnd(), w.tool.shape->rakeEnd(),
+                       scene.probes.contour_bin_um * 1e-6);
+
+  out.critical = criticalTimeStep(w);
+  out.params.time_step = scene.numerics.time_step_safety_factor * out.critical.time_step;
+  out.params.global_damping = scene.numerics.global_damping_per_us * 1e6;
+  out.params.skin = scene.numerics.neighbour_skin_fraction * d;
+  out.params.max_overlap_fraction = scene.numerics.max_overlap_fraction;
+  const double travel = g.cut_length - g.tool_start_x;
+  out.total_steps = static_cast<long>(std::ceil(travel / (g.cutting_speed * out.params.time_step)));
+  return out;
+}
+
+}  // namespace chipdem

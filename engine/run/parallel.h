@@ -1,0 +1,22 @@
+#pragma once
+// Static partition of [0, n) over the OpenMP team: thread t gets one contiguous chunk, chunks
+// in thread order. Results gathered per chunk in thread order are therefore in index order,
+// whatever the thread count.
+#include <omp.h>
+
+#include <algorithm>
+
+namespace chipdem {
+
+template <class Fn>
+void forEachChunk(long n, Fn&& fn) {
+#pragma omp parallel
+  {
+    const long threads = omp_get_num_threads();
+    const long t = omp_get_thread_num();
+    const long lo = n * t / threads, hi = n * (t + 1) / threads;
+    fn(lo, hi, static_cast<int>(t));
+  }
+}
+
+}  // namespace chipdem

@@ -1,0 +1,25 @@
+#pragma once
+#include <string>
+
+namespace chipdem {
+
+enum class RunStatus { Completed, Interrupted, Failed };
+const char* runStatusName(RunStatus s);
+
+// What a cutting run reports in /summary (see docs/run-h5-format.md).
+struct RunSummary {
+  RunStatus status = RunStatus::Completed;
+  std::string message;
+  double mean_F_c_N_per_mm = 0, std_F_c_N_per_mm = 0;
+  double mean_F_t_N_per_mm = 0, std_F_t_N_per_mm = 0;
+  long steady_samples = 0;
+  long bonds_broken = 0, bonds_broken_fibre = 0, bonds_broken_matrix = 0,
+       bonds_broken_interface = 0, bonds_broken_tensile = 0, bonds_broken_shear = 0;
+  long particles = 0, bonds = 0, steps = 0;
+  double time_step_s = 0, simulated_time_s = 0, wall_time_s = 0, particle_steps_per_s = 0;
+  double energy_balance_error = 0, mass_scaling_factor = 1;
+  long chip_particles = 0;
+  long frames = 0;
+};
+
+}  // namespace chipdem

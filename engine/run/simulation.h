@@ -1,0 +1,86 @@
+#pragma once
+// The time step: velocity Verlet as a fixed sequence of named phases (LAMMPS style).
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "engine/run/world.h"
+
+namespace chipdem {
+
+struct SimulationParams {
+  double time_step = 0;             // s
+  double global_damping = 0;        // 1/s, mass-proportional viscous damping
+  double skin = 0;                  // m, Verlet skin of the pair and tool lists
+  double max_overlap_fraction = 0.5;  // of the smaller radius
+};
+
+struct EnergySnapshot {
+  double kinetic = 0, bond = 0, contact = 0;  // J, stored
+  double damping_dissipated = 0, friction_dissipated = 0, fracture_dissipated = 0;  // J
+  double tool_work = 0, external_work = 0;    // J, done on the particles
+  double stored() const { return kinetic + bond + contact; }
+  double dissipated() const { return damping_dissipated + friction_dissipated + fracture_dissipated; }
+  // |stored + dissipated - work| relative to the larger of work and stored + dissipated.
+  double balanceError(double initial_stored) const;
+};
+
+struct BrokenBondEvent {
+  std::int32_t bond;
+  double time;
+};
+
+inline constexpr std::array<const char*, 9> kStepPhases = {
+    "kick-half-and-drift", "move-tool",       "update-neighbour-lists",
+    "bond-forces",         "contact-forces",  "gather-forces",
+    "tool-forces",         "kick-half",       "check-invariants"};
+
+class Simulation {
+ public:
+  Simulation(World& world, const SimulationParams& params);
+
+  void step();
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  const SimulationParams& params() const { return params_; }
+  EnergySnapshot energy() const;
+  // Bonds broken in the last step, ascending.
+  const std::vector<BrokenBondEvent>& lastBroken() const { return last_broken_; }
+  long neighbourListBuilds() const { return list_builds_; }
+
+ private:
+  void kickHalfAndDrift();
+  void moveTool();
+  void updateNeighbourLists();
+  void computeBondForces();
+  void computeContactForces();
+  void gatherForces();
+  void computeToolForces();
+  void kickHalf();
+  void checkInvariants();
+  void computeForces();
+
+  void rebuildPairs();
+  void rebuildToolCandidates();
+
+  World& w_;
+  SimulationParams params_;
+  double time_ = 0;
+  long steps_ = 0;
+  long list_builds_ = 0;
+  std::vector<double> x_at_build_, y_at_build_;
+  double max_displacement_sq_ = 0;
+  std::vector<BrokenBondEvent> last_broken_;
+  struct BreakRecord {
+    std::int32_t bond;
+    double released_energy;  // J
+  };
+  std::vector<std::vector<BreakRecord>> broken_by_thread_;
+  double max_overlap_fraction_seen_ = 0;
+  long max_overlap_particle_ = -1;
+  // Energy accounts not held per particle.
+  double fracture_dissipated_ = 0, tool_work_ = 0, external_work_ = 0;
+  double tool_friction_dissipated_ = 0, tool_damping_dissipated_ = 0;
+};
+
+}  // namespace chipdem

@@ -1,0 +1,46 @@
+#include "engine/run/world.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace chipdem {
+
+void ContourAccumulator::reset(double s_lo, double s_hi, double width) {
+  s_min = s_lo;
+  bin_width = width;
+  const auto n = static_cast<std::size_t>(std::ceil((s_hi - s_lo) / width));
+  normal_impulse.assign(n, 0.0);
+  tangential_impulse.assign(n, 0.0);
+  friction_work.assign(n, 0.0);
+}
+
+void ContourAccumulator::add(double s, double normal_force, double tangential_force,
+                             double work, double dt) {
+  if (normal_impulse.empty()) return;
+  const long k = std::clamp(static_cast<long>(std::floor((s - s_min) / bin_width)), 0L,
+                            static_cast<long>(normal_impulse.size()) - 1);
+  normal_impulse[k] += normal_force * dt;
+  tangential_impulse[k] += std::abs(tangential_force) * dt;
+  friction_work[k] += work;
+}
+
+void World::finaliseBonds() {
+  const std::size_t n = particles.size();
+  bond_offset.assign(n + 1, 0);
+  for (std::size_t b = 0; b < bonds.size(); ++b) {
+    ++bond_offset[bonds.i[b] + 1];
+    ++bond_offset[bonds.j[b] + 1];
+  }
+  for (std::size_t p = 0; p < n; ++p) {
+    particles.bonds_initial[p] = static_cast<std::uint8_t>(bond_offset[p + 1]);
+    bond_offset[p + 1] += bond_offset[p];
+  }
+  bond_incidence.assign(bond_offset[n], 0);
+  std::vector<std::int32_t> fill(bond_offset.begin(), bond_offset.end() - 1);
+  for (std::size_t b = 0; b < bonds.size(); ++b) {
+    bond_incidence[fill[bonds.i[b]]++] = static_cast<std::int32_t>(2 * b);
+    bond_incidence[fill[bonds.j[b]]++] = static_cast<std::int32_t>(2 * b + 1);
+  }
+}
+
+}  // namespace chipdem

@@ -1,0 +1,56 @@
+#pragma once
+// Everything the time step acts on: particles, bonds, contact pairs and the tool. SI units.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "engine/geometry/tool_shape.h"
+#include "engine/laws/contact_laws.h"
+#include "engine/model/bond_arrays.h"
+#include "engine/model/pair_list.h"
+#include "engine/model/particle_arrays.h"
+
+namespace chipdem {
+
+// Accumulates normal and tangential impulse and friction work per contour bin of the tool.
+struct ContourAccumulator {
+  double s_min = 0, bin_width = 1;
+  std::vector<double> normal_impulse;      // N s
+  std::vector<double> tangential_impulse;  // N s
+  std::vector<double> friction_work;       // J
+  void reset(double s_lo, double s_hi, double width);
+  void add(double s, double normal_force, double tangential_force, double work, double dt);
+  std::size_t bins() const { return normal_impulse.size(); }
+  double binCentre(std::size_t k) const { return s_min + (k + 0.5) * bin_width; }
+};
+
+struct ToolState {
+  std::optional<ToolShape> shape;  // absent: no tool in this world
+  Vec2 position{0, 0};             // world position of the tool's local origin
+  Vec2 velocity{0, 0};
+  ContactParams contact;
+  std::vector<double> spring;            // tangential history per particle, m
+  std::vector<std::int32_t> candidates;  // particles that may touch the tool (Verlet list)
+  Vec2 position_at_candidates{0, 0};
+  // Results of the last step.
+  Vec2 force_on_tool{0, 0};        // N, reaction of the particles on the tool
+  ContourAccumulator contour;
+};
+
+struct World {
+  ParticleArrays particles;
+  BondArrays bonds;
+  PairList pairs;
+  ToolState tool;
+  ContactParams particle_contact;
+  double thickness = 0;  // out-of-plane thickness, m
+  // Static gather index of bonds: particle p has entries [bond_offset[p], bond_offset[p+1])
+  // of bond_incidence, each 2*bond + side.
+  std::vector<std::int32_t> bond_offset, bond_incidence;
+
+  // Builds bond_offset/bond_incidence and particles' initial bond counts; call after the
+  // last bond is added.
+  void finaliseBonds();
+};
+
+}  // namespace chipdem
