@@ -27,9 +27,10 @@ struct SpecimenSpec {
 struct BondsSpec {
   std::string law = "beam";
   double damping_ratio = 0.1;  // dashpot on the bond's relative velocity, ratio of critical
-  BondTypeSpec fibre;          // along a fibre row
-  BondTypeSpec matrix;         // matrix-matrix
-  BondTypeSpec interface;      // fibre-matrix and across two neighbouring fibre rows
+  // Defaults for UD T300/epoxy, as in share/scenes/default.toml (to be calibrated).
+  BondTypeSpec fibre{230, 1, 3100, 1500};    // along a fibre row
+  BondTypeSpec matrix{4.0, 1, 90, 80};       // matrix-matrix
+  BondTypeSpec interface{6.0, 1, 60, 70};    // fibre-matrix and across two neighbouring fibre rows
 };
 
 struct ContactsSpec {

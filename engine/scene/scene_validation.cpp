@@ -1,0 +1,130 @@
+#include "engine/scene/scene_validation.h"
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "engine/scene/number_format.h"
+
+namespace chipdem {
+
+namespace {
+
+constexpr double kUmPerMm = 1000;
+
+// A broken rule: the keys involved and what must hold between them.
+struct Violation {
+  std::vector<std::string> keys;
+  std::string requirement;
+};
+
+using ConsistencyRule = std::function<std::optional<Violation>(const SceneSpec&)>;
+
+std::optional<Violation> wedgeMustNotVanish(const SceneSpec& s) {
+  const double sum = s.tool.rake_angle_deg + s.tool.clearance_angle_deg;
+  if (sum < 90) return std::nullopt;
+  return Violation{{"tool.rake_angle_deg", "tool.clearance_angle_deg"},
+                   "rake + clearance = " + formatShortest(sum) + " deg must be < 90 deg, or the tool wedge vanishes"};
+}
+
+std::optional<Violation> cutDeeperThanOneDisc(const SceneSpec& s) {
+  const double depth_um = s.cut.depth_of_cut_mm * kUmPerMm;
+  if (depth_um >= s.specimen.disc_diameter_um) return std::nullopt;
+  return Violation{{"cut.depth_of_cut_mm", "specimen.disc_diameter_um"},
+                   "the depth of cut (" + formatShortest(depth_um) + " um) must be at least one disc diameter"};
+}
+
+std::optional<Violation> edgeRadiusWithinDepthOfCut(const SceneSpec& s) {
+  const double depth_um = s.cut.depth_of_cut_mm * kUmPerMm;
+  if (s.tool.edge_radius_um <= depth_um) return std::nullopt;
+  return Violation{{"tool.edge_radius_um", "cut.depth_of_cut_mm"},
+                   "the edge radius must not exceed the depth of cut (" + formatShortest(depth_um) + " um)"};
+}
+
+std::optional<Violation> forceSamplesAtLeastAsOftenAsFrames(const SceneSpec& s) {
+  if (s.output.force_sample_interval_us <= s.output.frame_interval_us) return std::nullopt;
+  return Violation{{"output.force_sample_interval_us", "output.frame_interval_us"},
+                   "force samples must be at least as frequent as frames (interval <= frame interval)"};
+}
+
+std::optional<Violation> clampBandAtLeastOneDisc(const SceneSpec& s) {
+  if (s.specimen.clamp_band_um >= s.specimen.disc_diameter_um) return std::nullopt;
+  return Violation{{"specimen.clamp_band_um", "specimen.disc_diameter_um"},
+                   "the clamped band must be at least one disc diameter wide"};
+}
+
+std::optional<Violation> rakeFaceCoversDepthOfCut(const SceneSpec& s) {
+  if (s.tool.rake_face_length_mm >= s.cut.depth_of_cut_mm) return std::nullopt;
+  return Violation{{"tool.rake_face_length_mm", "cut.depth_of_cut_mm"},
+                   "the rake face must be at least as long as the depth of cut"};
+}
+
+const std::vector<ConsistencyRule>& consistencyRules() {
+  static const std::vector<ConsistencyRule> rules = {
+      wedgeMustNotVanish,         cutDeeperThanOneDisc,    edgeRadiusWithinDepthOfCut,
+      forceSamplesAtLeastAsOftenAsFrames, clampBandAtLeastOneDisc, rakeFaceCoversDepthOfCut,
+  };
+  return rules;
+}
+
+const KeyOrigin* originOf(const std::string& key, const KeyOrigins* origins) {
+  if (!origins) return nullptr;
+  const auto found = origins->find(key);
+  return found == origins->end() ? nullptr : &found->second;
+}
+
+// "tool.rake_angle_deg = 50 (set at scene.toml:3:18)".
+std::string describeKeyAndOrigin(const std::string& key, const SceneSpec& spec, const KeyOrigins* origins) {
+  std::string text = key + " = " + formatKeyValue(*findSceneKey(key), spec);
+  if (const KeyOrigin* origin = originOf(key, origins)) text += " (set at " + describeLocation(origin->where) + ")";
+  return text;
+}
+
+SourceLocation latestLocation(const std::vector<std::string>& keys, const KeyOrigins* origins) {
+  const KeyOrigin* latest = nullptr;
+  for (const auto& key : keys) {
+    const KeyOrigin* origin = originOf(key, origins);
+    if (origin && (!latest || origin->sequence > latest->sequence)) latest = origin;
+  }
+  return latest ? latest->where : SourceLocation{"scene", 0, 0};
+}
+
+SceneError inconsistencyError(const Violation& violation, const SceneSpec& spec, const KeyOrigins* origins) {
+  std::string message = "inconsistent scene: ";
+  for (size_t i = 0; i < violation.keys.size(); ++i)
+    message += (i ? ", " : "") + describeKeyAndOrigin(violation.keys[i], spec, origins);
+  message += ": " + violation.requirement;
+  return SceneError(latestLocation(violation.keys, origins), message);
+}
+
+}  // namespace
+
+void checkSceneRanges(const SceneSpec& spec, const KeyOrigins* origins) {
+  // Re-assigning each value to a scratch copy runs exactly the checks a loaded value gets.
+  SceneSpec scratch = spec;
+  KeyOrigins scratch_origins;
+  for (const auto& key : sceneSchema()) {
+    const KeyOrigin* origin = originOf(key.key, origins);
+    const SourceLocation where = origin ? origin->where : SourceLocation{"scene", 0, 0};
+    SceneValue value;
+    switch (key.type) {
+      case KeyType::Double: value = key.double_field(scratch); break;
+      case KeyType::Integer: value = static_cast<long long>(key.integer_field(scratch)); break;
+      case KeyType::Name: value = key.name_field(scratch); break;
+    }
+    assignSceneValue(key, value, where, scratch, scratch_origins);
+  }
+}
+
+void checkSceneConsistency(const SceneSpec& spec, const KeyOrigins* origins) {
+  for (const auto& rule : consistencyRules()) {
+    if (auto violation = rule(spec)) throw inconsistencyError(*violation, spec, origins);
+  }
+}
+
+void validateScene(const SceneSpec& spec, const KeyOrigins* origins) {
+  checkSceneRanges(spec, origins);
+  checkSceneConsistency(spec, origins);
+}
+
+}  // namespace chipdem
