@@ -40,7 +40,9 @@ inline BeamBondResult evaluateBeamBond(const BeamBondInput& in, const BeamSectio
   const double phi_rate = in.rel_velocity.dot(e_perp) / L;
   const double stretch = L - L0;
   const double stretch_rate = in.rel_velocity.dot(e);
-  const double psi_i = in.theta_i - phi, psi_j = in.theta_j - phi;
+  // Wrapped so a fragment spinning as a rigid body does not see a 2 pi jump at phi = +-pi.
+  const double psi_i = std::remainder(in.theta_i - phi, 2 * M_PI);
+  const double psi_j = std::remainder(in.theta_j - phi, 2 * M_PI);
   const double psi_i_rate = in.omega_i - phi_rate, psi_j_rate = in.omega_j - phi_rate;
 
   const double k_axial = s.youngs_modulus * s.area() / L0;

@@ -96,6 +96,7 @@ CuttingSetup buildCuttingSetup(const SceneSpec& scene) {
   const ContactsSpec& cs = scene.contacts;
   w.particle_contact = contactFrom(cs.normal_modulus_GPa, cs.tangential_stiffness_ratio,
                                    cs.damping_ratio, cs.friction_coefficient, g.thickness);
+  w.deriveCrackContacts();
   const ToolSpec& ts = scene.tool;
   w.tool.shape.emplace(toolGeometryFrom(ts));
   w.tool.contact = contactFrom(ts.normal_modulus_GPa, ts.tangential_stiffness_ratio,

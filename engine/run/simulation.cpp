@@ -189,7 +189,11 @@ void Simulation::computeBondForces() {
         b.broken_time[k] = now;
         b.force_x[k] = b.force_y[k] = b.torque_i[k] = b.torque_j[k] = 0;
         b.dissipation_power[k] = 0;
-        events.push_back({static_cast<std::int32_t>(k), r.energy});
+        // The compression part stays as crack-face contact energy (see World::crack_contact).
+        const double stretch = in.rel_position.norm() - in.rest_length;
+        const double k_axial = section.youngs_modulus * section.area() / in.rest_length;
+        const double kept = stretch < 0 ? 0.5 * k_axial * stretch * stretch : 0.0;
+        events.push_back({static_cast<std::int32_t>(k), r.energy - kept});
         continue;
       }
       b.force_x[k] = r.force_on_j.x();
@@ -215,7 +219,6 @@ void Simulation::computeContactForces() {
   const ParticleArrays& p = w_.particles;
   PairList& c = w_.pairs;
   const BondArrays& bonds = w_.bonds;
-  const ContactParams& law = w_.particle_contact;
   const double dt = params_.time_step;
   const long n = static_cast<long>(c.size());
   double worst = 0;
@@ -224,6 +227,7 @@ void Simulation::computeContactForces() {
     c.force_x[k] = c.force_y[k] = c.torque_i[k] = c.torque_j[k] = 0;
     c.damping_power[k] = c.friction_work[k] = 0;
     if (c.bond[k] >= 0 && !bonds.broken[c.bond[k]]) continue;
+    const ContactParams& law = w_.contactLawFor(c.bond[k]);
     const std::int32_t i = c.i[k], j = c.j[k];
     const Vec2 d(p.x[j] - p.x[i], p.y[j] - p.y[i]);
     const double dist = d.norm();
@@ -236,8 +240,11 @@ void Simulation::computeContactForces() {
     }
     worst = std::max(worst, overlap / std::min(p.radius[i], p.radius[j]));
     const Vec2 nrm = d / dist, tan = perp(nrm);
+    // Contact point mid-overlap: lever arms sum to the centre distance, so the pair's torques
+    // conserve angular momentum exactly.
+    const double arm_i = p.radius[i] - 0.5 * overlap, arm_j = p.radius[j] - 0.5 * overlap;
     const Vec2 v_rel = Vec2(p.vx[j] - p.vx[i], p.vy[j] - p.vy[i]) -
-                       (p.omega[j] * p.radius[j] + p.omega[i] * p.radius[i]) * tan;
+                       (p.omega[j] * arm_j + p.omega[i] * arm_i) * tan;
     const NormalResult fn = Normal::evaluate(
         {overlap, -v_rel.dot(nrm), pairReducedMass(p.mass[i], p.mass[j])}, law);
     const TangentialResult ft = Tangential::evaluate(c.spring[k], {v_rel.dot(tan), fn.force, dt}, law);
@@ -245,8 +252,8 @@ void Simulation::computeContactForces() {
     const Vec2 f = fn.force * nrm + ft.force * tan;
     c.force_x[k] = f.x();
     c.force_y[k] = f.y();
-    c.torque_i[k] = -p.radius[i] * ft.force;
-    c.torque_j[k] = -p.radius[j] * ft.force;
+    c.torque_i[k] = -arm_i * ft.force;
+    c.torque_j[k] = -arm_j * ft.force;
     c.damping_power[k] = fn.damping_power;
     c.friction_work[k] = ft.friction_work;
   }
@@ -321,14 +328,15 @@ void Simulation::computeToolForces() {
     }
     worst = std::max(worst, overlap / p.radius[i]);
     const Vec2 nrm = prox.normal, tan = perp(nrm);
-    const Vec2 v_rel = Vec2(p.vx[i], p.vy[i]) - p.omega[i] * p.radius[i] * tan - tool.velocity;
+    const double arm = p.radius[i] - overlap;  // contact point on the tool's surface
+    const Vec2 v_rel = Vec2(p.vx[i], p.vy[i]) - p.omega[i] * arm * tan - tool.velocity;
     const NormalResult fn = Normal::evaluate({overlap, -v_rel.dot(nrm), p.mass[i]}, law);
     const TangentialResult ft = Tangential::evaluate(tool.spring[i], {v_rel.dot(tan), fn.force, dt}, law);
     tool.spring[i] = ft.spring;
     const Vec2 f = fn.force * nrm + ft.force * tan;
     p.fx[i] += f.x();
     p.fy[i] += f.y();
-    p.torque[i] += -p.radius[i] * ft.force;
+    p.torque[i] += -arm * ft.force;
     tool.force_on_tool -= f;
     tool_work_ += f.dot(tool.velocity) * dt;
     tool_damping_dissipated_ += fn.damping_power * dt;
@@ -399,9 +407,9 @@ EnergySnapshot Simulation::energy() const {
     e.bond += evaluateBeamBond(in, b.sections[b.type[k]], 0).energy;
   }
   const PairList& c = w_.pairs;
-  const ContactParams& law = w_.particle_contact;
   for (std::size_t k = 0; k < c.size(); ++k) {
     if (c.bond[k] >= 0 && !b.broken[c.bond[k]]) continue;
+    const ContactParams& law = w_.contactLawFor(c.bond[k]);
     const auto i = c.i[k], j = c.j[k];
     const double overlap = p.radius[i] + p.radius[j] - std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
     if (overlap > 0) e.contact += 0.5 * law.normal_stiffness * overlap * overlap;

@@ -43,4 +43,23 @@ void World::finaliseBonds() {
   }
 }
 
+void World::deriveCrackContacts() {
+  for (int t = 0; t < kBondTypeCount; ++t) {
+    const BeamSection& s = bonds.sections[t];
+    ContactParams c = particle_contact;
+    // Rest length of lattice bonds is the sum of the radii; take the first bond of the type.
+    double length = 0;
+    for (std::size_t k = 0; k < bonds.size() && length == 0; ++k)
+      if (bonds.type[k] == t) length = bonds.rest_length[k];
+    if (length > 0) {
+      const double ratio = particle_contact.normal_stiffness > 0
+                               ? particle_contact.tangential_stiffness / particle_contact.normal_stiffness
+                               : 0.5;
+      c.normal_stiffness = s.youngs_modulus * s.area() / length;
+      c.tangential_stiffness = ratio * c.normal_stiffness;
+    }
+    crack_contact[t] = c;
+  }
+}
+
 }  // namespace chipdem

@@ -1,5 +1,6 @@
 #pragma once
 // Everything the time step acts on: particles, bonds, contact pairs and the tool. SI units.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -43,6 +44,9 @@ struct World {
   PairList pairs;
   ToolState tool;
   ContactParams particle_contact;
+  // Crack faces: a pair whose bond has broken touches with that bond's axial stiffness, so a
+  // bond that fails in compression hands its compression energy to the contact unchanged.
+  std::array<ContactParams, kBondTypeCount> crack_contact{};
   double thickness = 0;  // out-of-plane thickness, m
   // Static gather index of bonds: particle p has entries [bond_offset[p], bond_offset[p+1])
   // of bond_incidence, each 2*bond + side.
@@ -51,6 +55,11 @@ struct World {
   // Builds bond_offset/bond_incidence and particles' initial bond counts; call after the
   // last bond is added.
   void finaliseBonds();
+  // Sets crack_contact from the bond sections and particle_contact's other parameters.
+  void deriveCrackContacts();
+  const ContactParams& contactLawFor(std::int32_t bond) const {
+    return bond >= 0 ? crack_contact[bonds.type[bond]] : particle_contact;
+  }
 };
 
 }  // namespace chipdem

@@ -1,0 +1,151 @@
+// `chipdem run [SCENE.toml] [--set key=value]... [--preset NAME] --out DIR`
+#include <unistd.h>
+
+#include <filesystem>
+#include <iostream>
+
+#include "app/commands.h"
+#include "app/exit_codes.h"
+#include <omp.h>
+#include "app/signal_flag.h"
+#include "engine/io/hdf5_handles.h"
+#include "engine/laws/registry.h"
+#include "engine/run/cutting_run.h"
+#include "engine/scene/scene_loader.h"
+#include "engine/scene/scene_printer.h"
+#ifdef CHIPDEM_HAVE_RENDER
+#include "render/render_run.h"
+#endif
+
+namespace chipdem::app {
+namespace {
+
+struct RunArgs {
+  std::string scene_file, out_dir, preset;
+  std::vector<std::string> sets;
+  bool print_scene = false, list_models = false, render = false, quiet = false;
+  int threads = 0;
+};
+
+SceneSources sourcesFrom(const RunArgs& a) {
+  SceneSources s;
+  if (!a.scene_file.empty()) s.scene_file = a.scene_file;
+  if (!a.preset.empty()) s.preset = a.preset;
+  s.overrides = a.sets;
+  return s;
+}
+
+int prepareOutDir(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    std::cerr << "chipdem run: cannot create output folder '" << dir << "': " << ec.message() << "\n";
+    return kExitIoError;
+  }
+  if (access(dir.c_str(), W_OK) != 0) {
+    std::cerr << "chipdem run: output folder '" << dir << "' is not writable\n";
+    return kExitIoError;
+  }
+  return kExitOk;
+}
+
+int exitCodeFor(RunStatus s) {
+  switch (s) {
+    case RunStatus::Completed: return kExitOk;
+    case RunStatus::Interrupted: return kExitInterrupted;
+    case RunStatus::Failed: return kExitSimulationFailed;
+  }
+  return kExitSimulationFailed;
+}
+
+void printSummary(const RunOutcome& o) {
+  const RunSummary& s = o.summary;
+  std::cout << "status: " << runStatusName(s.status) << (s.message.empty() ? "" : " (" + s.message + ")")
+            << "\n"
+            << "steady-state F_c = " << s.mean_F_c_N_per_mm << " +- " << s.std_F_c_N_per_mm
+            << " N/mm, F_t = " << s.mean_F_t_N_per_mm << " +- " << s.std_F_t_N_per_mm << " N/mm ("
+            << s.steady_samples << " samples)\n"
+            << "bonds broken: " << s.bonds_broken << " (fibre " << s.bonds_broken_fibre
+            << ", matrix " << s.bonds_broken_matrix << ", interface " << s.bonds_broken_interface
+            << "); chip discs: " << s.chip_particles << "\n"
+            << s.particles << " particles x " << s.steps << " steps in " << s.wall_time_s
+            << " s: " << s.particle_steps_per_s / 1e6 << " M particle-steps/s; energy balance error "
+            << s.energy_balance_error << "\n"
+            << "wrote " << o.h5_path << " and " << o.xdmf_path << "\n";
+}
+
+int runCommand(const RunArgs& a) {
+  if (a.list_models) {
+    std::cout << describeLawRegistry();
+    return kExitOk;
+  }
+  SceneSpec scene;
+  try {
+    scene = loadScene(sourcesFrom(a));
+  } catch (const SceneError& e) {
+    std::cerr << "chipdem run: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const std::string resolved = printScene(scene);
+  if (a.print_scene) {
+    std::cout << resolved;
+    return kExitOk;
+  }
+  if (a.out_dir.empty()) {
+    std::cerr << "chipdem run: --out DIR is required (the folder for run.h5)\n";
+    return kExitBadInput;
+  }
+  if (int rc = prepareOutDir(a.out_dir); rc != kExitOk) return rc;
+  if (a.threads > 0) scene.numerics.threads = a.threads;
+  if (scene.numerics.threads > 0) omp_set_num_threads(scene.numerics.threads);
+
+  RunOptions opt;
+  opt.out_dir = a.out_dir;
+  opt.scene_source = a.scene_file.empty() ? "<embedded default>" : a.scene_file;
+  opt.resolved_scene_toml = resolved;
+  opt.show_progress = !a.quiet && isatty(STDERR_FILENO);
+  opt.stop_requested = &installStopSignals();
+  if (!a.quiet) opt.info = [](const std::string& s) { std::cout << s << std::endl; };
+  RunOutcome outcome;
+  try {
+    outcome = runCut(scene, opt);
+  } catch (const h5::IoError& e) {
+    std::cerr << "chipdem run: " << e.what() << "\n";
+    return kExitIoError;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "chipdem run: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (!a.quiet) printSummary(outcome);
+  if (outcome.summary.status == RunStatus::Failed)
+    std::cerr << "chipdem run: " << outcome.summary.message << "\n";
+#ifdef CHIPDEM_HAVE_RENDER
+  if (a.render && outcome.summary.frames > 0) {
+    if (int rc = renderAfterRun(outcome.h5_path, a.out_dir); rc != 0) return rc;
+  }
+#endif
+  return exitCodeFor(outcome.summary.status);
+}
+
+}  // namespace
+
+CommandAction registerRunCommand(CLI::App& app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* run = app.add_subcommand("run", "Run a cutting scene and write DIR/run.h5");
+  run->add_option("scene", args->scene_file, "Scene file (TOML); the embedded default when omitted")
+      ->check(CLI::ExistingFile);
+  run->add_option("--out,-o", args->out_dir, "Output folder");
+  run->add_option("--set", args->sets, "Override a scene key: key=value (repeatable)");
+  run->add_option("--preset", args->preset, "Resolution and numerics: preview | default | fine");
+  run->add_option("--threads", args->threads, "OpenMP threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  run->add_flag("--print-scene", args->print_scene, "Print the full resolved scene and exit");
+  run->add_flag("--list-models", args->list_models, "List the registered bond and contact laws");
+  run->add_flag("--quiet,-q", args->quiet, "No progress and no summary on the terminal");
+#ifdef CHIPDEM_HAVE_RENDER
+  run->add_flag("--render", args->render, "Render the frames, a movie and the plots when done");
+#endif
+  return [args] { return runCommand(*args); };
+}
+
+}  // namespace chipdem::app

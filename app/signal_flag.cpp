@@ -1,0 +1,21 @@
+#include "app/signal_flag.h"
+
+#include <csignal>
+
+namespace chipdem::app {
+namespace {
+std::atomic<bool> g_stop{false};
+
+extern "C" void onStopSignal(int sig) {
+  g_stop.store(true);
+  std::signal(sig, SIG_DFL);
+}
+}  // namespace
+
+const std::atomic<bool>& installStopSignals() {
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
+  return g_stop;
+}
+
+}  // namespace chipdem::app

@@ -1,0 +1,22 @@
+#pragma once
+// The registry of interaction laws, by lower-case name (LAMMPS style): the one place that
+// says which laws exist. `chipdem run --list-models` prints it; scene validation takes the
+// allowed names from it (law_names.cpp).
+#include <string>
+#include <vector>
+
+namespace chipdem {
+
+enum class LawCategory { Bond, NormalContact, TangentialContact, CohesiveContact };
+
+struct LawEntry {
+  LawCategory category;
+  std::string name;
+  std::string description;
+};
+
+const std::vector<LawEntry>& lawRegistry();
+std::vector<std::string> lawNames(LawCategory category);
+std::string describeLawRegistry();  // human-readable table
+
+}  // namespace chipdem

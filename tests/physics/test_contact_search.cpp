@@ -1,0 +1,59 @@
+// The linked-cell search finds exactly the pairs a brute-force search finds.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "engine/geometry/cell_list.h"
+
+namespace chipdem {
+namespace {
+
+struct Packing {
+  std::vector<double> x, y, r;
+};
+
+Packing randomPacking(int n, double box, double r_lo, double r_hi, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> pos(0, box), rad(r_lo, r_hi);
+  Packing p;
+  for (int k = 0; k < n; ++k) {
+    p.x.push_back(pos(rng));
+    p.y.push_back(pos(rng));
+    p.r.push_back(rad(rng));
+  }
+  return p;
+}
+
+void expectSamePairs(const Packing& p, double skin) {
+  const auto cells = findPairsLinkedCell(p.x, p.y, p.r, skin);
+  const auto brute = findPairsBruteForce(p.x, p.y, p.r, skin);
+  ASSERT_EQ(cells.size(), brute.size());
+  for (std::size_t k = 0; k < brute.size(); ++k) {
+    EXPECT_EQ(cells[k].i, brute[k].i);
+    EXPECT_EQ(cells[k].j, brute[k].j);
+  }
+}
+
+TEST(LinkedCell, MatchesBruteForceOnRandomPackings) {
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const Packing p = randomPacking(1500, 1e-3, 3e-6, 1e-5, seed);
+    expectSamePairs(p, 2e-6);
+  }
+}
+
+TEST(LinkedCell, MatchesBruteForceWithFarOutliers) {
+  // A few particles far away make the grid coarsen; the answer must not change.
+  Packing p = randomPacking(800, 2e-4, 3e-6, 4e-6, 9);
+  p.x.push_back(5.0);
+  p.y.push_back(-3.0);
+  p.r.push_back(4e-6);
+  p.x.push_back(5.0 + 7e-6);
+  p.y.push_back(-3.0);
+  p.r.push_back(4e-6);
+  expectSamePairs(p, 1e-6);
+  const auto pairs = findPairsLinkedCell(p.x, p.y, p.r, 1e-6);
+  EXPECT_FALSE(pairs.empty());
+}
+
+}  // namespace
+}  // namespace chipdem
