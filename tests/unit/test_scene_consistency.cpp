@@ -1,0 +1,99 @@
+// Combinations of keys that are each valid but do not make a scene together.
+#include <gtest/gtest.h>
+
+#include "engine/scene/scene_validation.h"
+#include "tests/unit/scene_test_support.h"
+
+using namespace chipdem;
+using namespace chipdem::test;
+
+TEST(SceneConsistency, VanishingWedgeNamesBothAnglesAndTheLastOneSet) {
+  const std::string message =
+      loadFileError("wedge.toml", "[tool]\nrake_angle_deg = 50\nclearance_angle_deg = 40\n");
+  EXPECT_CONTAINS(message, "wedge.toml:3:23");  // the later of the two keys
+  EXPECT_CONTAINS(message, "tool.rake_angle_deg = 50 (set at");
+  EXPECT_CONTAINS(message, "wedge.toml:2:18");
+  EXPECT_CONTAINS(message, "tool.clearance_angle_deg = 40");
+  EXPECT_CONTAINS(message, "< 90");
+}
+
+TEST(SceneConsistency, WedgeJustBelowNinetyDegreesIsFine) {
+  EXPECT_NO_THROW(loadScene(fromSets({"tool.rake_angle_deg=50", "tool.clearance_angle_deg=39.9"})));
+}
+
+TEST(SceneConsistency, LastKeySetByOverrideIsTheReportedLocation) {
+  const std::string message =
+      loadFileError("wedge2.toml", "[tool]\nrake_angle_deg = 50\n", {"tool.clearance_angle_deg=45"});
+  EXPECT_EQ(message.rfind("--set 'tool.clearance_angle_deg=45'", 0), 0u) << message;
+  EXPECT_CONTAINS(message, "wedge2.toml:2:18");
+}
+
+TEST(SceneConsistency, DepthOfCutBelowOneDisc) {
+  // Default discs are 7 um; 0.005 mm = 5 um.
+  const std::string message = loadError(fromSets({"cut.depth_of_cut_mm=0.005", "tool.edge_radius_um=1"}));
+  EXPECT_CONTAINS(message, "cut.depth_of_cut_mm = 0.005");
+  EXPECT_CONTAINS(message, "specimen.disc_diameter_um = 7");
+  EXPECT_CONTAINS(message, "one disc diameter");
+}
+
+TEST(SceneConsistency, EdgeRadiusLargerThanDepthOfCut) {
+  const std::string message = loadFileError("edge.toml", "[tool]\nedge_radius_um = 60\n");
+  EXPECT_CONTAINS(message, "edge.toml:2:18");
+  EXPECT_CONTAINS(message, "tool.edge_radius_um = 60");
+  EXPECT_CONTAINS(message, "cut.depth_of_cut_mm = 0.05");
+  EXPECT_CONTAINS(message, "50 um");
+}
+
+TEST(SceneConsistency, EdgeRadiusEqualToDepthOfCutIsFine) {
+  EXPECT_NO_THROW(loadScene(fromSets({"tool.edge_radius_um=50"})));
+}
+
+TEST(SceneConsistency, ForceSamplesRarerThanFrames) {
+  const std::string message = loadError(fromSets({"output.force_sample_interval_us=0.6"}));
+  EXPECT_CONTAINS(message, "output.force_sample_interval_us = 0.6");
+  EXPECT_CONTAINS(message, "output.frame_interval_us = 0.5");
+  EXPECT_CONTAINS(message, "--set 'output.force_sample_interval_us=0.6'");
+}
+
+TEST(SceneConsistency, ClampBandNarrowerThanOneDisc) {
+  const std::string message = loadError(fromSets({"specimen.clamp_band_um=6"}));
+  EXPECT_CONTAINS(message, "specimen.clamp_band_um = 6");
+  EXPECT_CONTAINS(message, "specimen.disc_diameter_um = 7");
+}
+
+TEST(SceneConsistency, ClampBandTooNarrowForTheCoarsePresetDiscs) {
+  SceneSources sources = fromSets({"specimen.clamp_band_um=20"});
+  sources.preset = "preview";  // 14 um discs: 20 um is fine
+  EXPECT_NO_THROW(loadScene(sources));
+  sources.overrides = {"specimen.clamp_band_um=13"};
+  EXPECT_CONTAINS(loadError(sources), "specimen.disc_diameter_um = 14 (set at preset 'preview'");
+}
+
+TEST(SceneConsistency, RakeFaceShorterThanDepthOfCut) {
+  const std::string message = loadError(fromSets({"tool.rake_face_length_mm=0.04"}));
+  EXPECT_CONTAINS(message, "tool.rake_face_length_mm = 0.04");
+  EXPECT_CONTAINS(message, "cut.depth_of_cut_mm = 0.05");
+}
+
+TEST(SceneConsistency, SteadyStateFractionRange) {
+  EXPECT_NO_THROW(loadScene(fromSets({"probes.steady_state_start_fraction=0.95"})));
+  EXPECT_NO_THROW(loadScene(fromSets({"probes.steady_state_start_fraction=0"})));
+  const std::string message = loadError(fromSets({"probes.steady_state_start_fraction=0.96"}));
+  EXPECT_CONTAINS(message, "probes.steady_state_start_fraction = 0.96");
+  EXPECT_CONTAINS(message, "[0, 0.95]");
+}
+
+TEST(SceneConsistency, ValidateSceneChecksASpecBuiltInCode) {
+  SceneSpec spec = loadScene({});
+  EXPECT_NO_THROW(validateScene(spec));
+  spec.tool.rake_angle_deg = 85;
+  EXPECT_THROW(validateScene(spec), SceneError);
+  spec.tool.rake_angle_deg = 55;
+  spec.tool.clearance_angle_deg = 40;
+  try {
+    validateScene(spec);
+    FAIL() << "expected the wedge rule to fire";
+  } catch (const SceneError& error) {
+    EXPECT_CONTAINS(error.what(), "tool.clearance_angle_deg = 40");
+  }
+}
