@@ -80,7 +80,9 @@ TEST(SceneSchema, EveryKeyInDefaultTomlHasACommentAbove) {
   std::string line, previous;
   while (std::getline(lines, line)) {
     const bool assignment = !line.empty() && line[0] != '#' && line[0] != '[' && line.find(" = ") != std::string::npos;
-    if (assignment) EXPECT_EQ(previous.rfind("#", 0), 0u) << "no comment above: " << line;
+    if (assignment) {
+      EXPECT_EQ(previous.rfind("#", 0), 0u) << "no comment above: " << line;
+    }
     if (!line.empty()) previous = line;
   }
 }
@@ -188,7 +190,9 @@ TEST(SceneSchema, LengthsModuliStrengthsDensitiesAndSpeedsMustBePositive) {
     if (!has_positive_unit) continue;
     ++checked;
     EXPECT_TRUE(rejectedAsOutOfRange(key.key, "-1")) << key.key;
-    if (!may_be_zero.count(key.key)) EXPECT_TRUE(rejectedAsOutOfRange(key.key, "0")) << key.key;
+    if (!may_be_zero.count(key.key)) {
+      EXPECT_TRUE(rejectedAsOutOfRange(key.key, "0")) << key.key;
+    }
   }
   EXPECT_GE(checked, 25);
 }
