@@ -52,6 +52,7 @@ void RunWriter::writeStatic(const SceneRecord& scene, const CuttingSetup& setup,
     writeAttribute(geo, "workpiece_width_m", g.workpiece_width);
     writeAttribute(geo, "workpiece_height_m", g.workpiece_height);
     writeAttribute(geo, "thickness_m", g.thickness);
+    writeAttribute(geo, "floor_behind_m", spec.specimen.margin_behind_mm * 1e-3);
     writeAttribute(geo, "machined_surface_y_m", g.machined_surface_y);
     writeAttribute(geo, "depth_of_cut_m", g.depth_of_cut);
     writeAttribute(geo, "cut_length_m", g.cut_length);

@@ -74,6 +74,8 @@ CuttingSetup buildCuttingSetup(const SceneSpec& scene) {
   lattice.fibre_volume_fraction = scene.specimen.fibre_volume_fraction;
   lattice.width = g.workpiece_width;
   lattice.height = g.workpiece_height;
+  lattice.floor_behind = scene.specimen.margin_behind_mm * 1e-3;
+  lattice.floor_height = g.machined_surface_y;
   lattice.clamp_band = scene.specimen.clamp_band_um * 1e-6;
   lattice.fibre_density = scene.specimen.fibre_density_kg_per_m3 * mass_scale;
   lattice.matrix_density = scene.specimen.matrix_density_kg_per_m3 * mass_scale;

@@ -81,6 +81,8 @@ std::vector<KeyDescriptor> buildSchema() {
                         "material kept below the machined surface, mm"));
   k.push_back(numberKey(CHIPDEM_SCENE_FIELD(specimen.margin_ahead_mm), nonNegative(),
                         "material kept ahead of the tool's final position, mm"));
+  k.push_back(numberKey(CHIPDEM_SCENE_FIELD(specimen.margin_behind_mm), nonNegative(),
+                        "machined floor (below the cut) kept behind the tool's start, mm"));
   k.push_back(numberKey(CHIPDEM_SCENE_FIELD(specimen.clamp_band_um), positive(),
                         "width of the clamped band at the bottom and at the far end, um"));
 

@@ -21,6 +21,7 @@ struct SpecimenSpec {
   double matrix_density_kg_per_m3 = 1250;
   double margin_below_cut_mm = 0.12;    // material kept under the machined surface
   double margin_ahead_mm = 0.10;        // material kept ahead of the tool's final position
+  double margin_behind_mm = 0.05;       // machined floor behind the tool's start (supports it)
   double clamp_band_um = 15;            // clamped band at the bottom and at the far end
 };
 
@@ -47,7 +48,7 @@ struct ToolSpec {
   double rake_angle_deg = 10;      // from the normal to the cut surface; positive leans back
   double clearance_angle_deg = 7;  // flank face angle above the machined surface
   double edge_radius_um = 5;
-  double normal_modulus_GPa = 100; // K_tool = modulus * thickness
+  double normal_modulus_GPa = 400; // K_tool = modulus * thickness
   double tangential_stiffness_ratio = 0.5;
   double damping_ratio = 0.3;
   double friction_coefficient = 0.3;

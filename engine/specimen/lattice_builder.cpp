@@ -34,10 +34,11 @@ void buildLattice(const LatticeSpec& s, World& world) {
   const double d = s.disc_diameter, r = 0.5 * d, h = d * std::sqrt(3.0) / 2.0;
   const Vec2 along(std::cos(s.fibre_orientation_rad), std::sin(s.fibre_orientation_rad));
   const Vec2 across = perp(along);
-  // Lattice coordinates (u along the fibre, v across) of the rectangle's corners bound the
-  // rows and columns to visit. The lattice origin sits at the rectangle's bottom-left corner.
+  // Lattice coordinates (u along the fibre, v across) of the region's corners bound the rows
+  // and columns to visit. The lattice origin sits at (0, 0), where the cut begins.
   double u_lo = 1e300, u_hi = -1e300, v_lo = 1e300, v_hi = -1e300;
-  for (const Vec2& c : {Vec2(0, 0), Vec2(s.width, 0), Vec2(0, s.height), Vec2(s.width, s.height)}) {
+  const double x0 = -s.floor_behind;
+  for (const Vec2& c : {Vec2(x0, 0), Vec2(s.width, 0), Vec2(x0, s.height), Vec2(s.width, s.height)}) {
     u_lo = std::min(u_lo, c.dot(along));
     u_hi = std::max(u_hi, c.dot(along));
     v_lo = std::min(v_lo, c.dot(across));
@@ -51,8 +52,9 @@ void buildLattice(const LatticeSpec& s, World& world) {
   // Keep discs whose centre lies at least a radius inside the rectangle's bottom/right/left
   // and below the free surface, so the faces are flat to within the lattice roughness.
   auto inside = [&](const Vec2& c) {
-    return c.x() >= r - eps && c.x() <= s.width - r + eps && c.y() >= r - eps &&
-           c.y() <= s.height - r + eps;
+    const double top = c.x() < r - eps ? s.floor_height : s.height;
+    return c.x() >= x0 + r - eps && c.x() <= s.width - r + eps && c.y() >= r - eps &&
+           c.y() <= top - r + eps;
   };
   ParticleArrays& p = world.particles;
   std::unordered_map<LatticeIndex, std::int32_t, LatticeIndexHash> index;

@@ -11,6 +11,8 @@ struct LatticeSpec {
   double fibre_orientation_rad = 0;  // angle from +x to the fibre axis
   double fibre_volume_fraction = 0.6;
   double width = 0, height = 0;      // workpiece [0, width] x [0, height], m
+  double floor_behind = 0;           // m: floor [-floor_behind, 0] x [0, floor_height] as well
+  double floor_height = 0;           // m: the machined surface
   double clamp_band = 0;             // m
   double fibre_density = 0, matrix_density = 0;  // kg/m^3, mass scaling included
   double thickness = 0;              // out-of-plane, m
