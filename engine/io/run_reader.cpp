@@ -1,0 +1,433 @@
+#include "engine/io/run_reader.h"
+
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+namespace chipdem::io {
+
+RunFileError::RunFileError(std::string path, std::string object, const std::string& what)
+    : std::runtime_error(path + (object.empty() ? "" : ": " + object) + ": " + what),
+      path_(std::move(path)),
+      object_(std::move(object)) {}
+
+namespace {
+
+// Owns one HDF5 identifier and closes it with the matching H5*close.
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle() = default;
+  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  Handle(Handle&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = H5I_INVALID_HID; }
+  Handle& operator=(Handle&& o) noexcept {
+    if (this != &o) {
+      reset();
+      id_ = o.id_;
+      closer_ = o.closer_;
+      o.id_ = H5I_INVALID_HID;
+    }
+    return *this;
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle() { reset(); }
+  void reset() {
+    if (id_ >= 0 && closer_) closer_(id_);
+    id_ = H5I_INVALID_HID;
+  }
+  hid_t get() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+
+ private:
+  hid_t id_ = H5I_INVALID_HID;
+  Closer closer_ = nullptr;
+};
+
+// HDF5 prints its error stack to stderr by default; the reader reports its own errors instead.
+struct SilenceHdf5Errors {
+  H5E_auto2_t func = nullptr;
+  void* data = nullptr;
+  SilenceHdf5Errors() {
+    H5Eget_auto2(H5E_DEFAULT, &func, &data);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~SilenceHdf5Errors() { H5Eset_auto2(H5E_DEFAULT, func, data); }
+};
+
+bool linkExists(hid_t loc, const std::string& name) {
+  // Check every component so that "a/b" does not fail when "a" is missing.
+  std::size_t pos = 0;
+  if (!name.empty() && name[0] == '/') pos = 1;
+  while (true) {
+    std::size_t next = name.find('/', pos);
+    std::string prefix = name.substr(0, next);
+    if (!prefix.empty() && prefix != "/" && H5Lexists(loc, prefix.c_str(), H5P_DEFAULT) <= 0)
+      return false;
+    if (next == std::string::npos) return true;
+    pos = next + 1;
+  }
+}
+
+}  // namespace
+
+struct RunReader::Impl {
+  std::string path;
+  Handle file;
+
+  [[noreturn]] void fail(const std::string& object, const std::string& what) const {
+    throw RunFileError(path, object, what);
+  }
+
+  bool exists(const std::string& name) const { return linkExists(file.get(), name); }
+
+  Handle openDataset(const std::string& name) const {
+    if (!exists(name)) fail(name, "dataset missing");
+    Handle d(H5Dopen2(file.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
+    if (!d.valid()) fail(name, "cannot open dataset");
+    return d;
+  }
+
+  std::vector<hsize_t> dims(hid_t dset, const std::string& name) const {
+    Handle space(H5Dget_space(dset), H5Sclose);
+    int rank = H5Sget_simple_extent_ndims(space.get());
+    if (rank < 0) fail(name, "cannot read dataspace");
+    std::vector<hsize_t> d(static_cast<std::size_t>(rank));
+    if (rank > 0) H5Sget_simple_extent_dims(space.get(), d.data(), nullptr);
+    return d;
+  }
+
+  // Reads a dataset of shape [n] (columns == 0) or [n, columns] into a flat vector of T,
+  // converting from the stored type to `memType`.
+  template <class T>
+  std::vector<T> readArray(const std::string& name, hid_t memType, std::size_t columns,
+                           std::size_t expectedRows = static_cast<std::size_t>(-1)) const {
+    Handle d = openDataset(name);
+    std::vector<hsize_t> shape = dims(d.get(), name);
+    std::size_t wantRank = columns == 0 ? 1 : 2;
+    if (shape.size() != wantRank || (columns != 0 && shape[1] != columns)) {
+      std::string want = columns == 0 ? "[N]" : "[N," + std::to_string(columns) + "]";
+      fail(name, "unexpected shape (expected " + want + ")");
+    }
+    std::size_t rows = static_cast<std::size_t>(shape[0]);
+    if (expectedRows != static_cast<std::size_t>(-1) && rows != expectedRows)
+      fail(name, "has " + std::to_string(rows) + " rows, expected " + std::to_string(expectedRows));
+    std::vector<T> out(rows * (columns == 0 ? 1 : columns));
+    if (!out.empty() &&
+        H5Dread(d.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
+      fail(name, "cannot read dataset");
+    return out;
+  }
+
+  std::vector<Vec2d> readVec2d(const std::string& name, std::size_t expectedRows = -1) const {
+    auto flat = readArray<double>(name, H5T_NATIVE_DOUBLE, 2, expectedRows);
+    std::vector<Vec2d> out(flat.size() / 2);
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = {flat[2 * i], flat[2 * i + 1]};
+    return out;
+  }
+
+  Handle openAttr(hid_t obj, const std::string& objName, const std::string& attr) const {
+    if (H5Aexists(obj, attr.c_str()) <= 0) fail(objName + "@" + attr, "attribute missing");
+    Handle a(H5Aopen(obj, attr.c_str(), H5P_DEFAULT), H5Aclose);
+    if (!a.valid()) fail(objName + "@" + attr, "cannot open attribute");
+    return a;
+  }
+
+  template <class T>
+  std::vector<T> readAttrArray(hid_t obj, const std::string& objName, const std::string& attr,
+                               hid_t memType) const {
+    Handle a = openAttr(obj, objName, attr);
+    Handle space(H5Aget_space(a.get()), H5Sclose);
+    hssize_t n = H5Sget_simple_extent_npoints(space.get());
+    if (n < 1) fail(objName + "@" + attr, "empty attribute");
+    std::vector<T> out(static_cast<std::size_t>(n));
+    if (H5Aread(a.get(), memType, out.data()) < 0)
+      fail(objName + "@" + attr, "cannot read attribute (wrong type?)");
+    return out;
+  }
+
+  double attrDouble(hid_t obj, const std::string& objName, const std::string& attr) const {
+    return readAttrArray<double>(obj, objName, attr, H5T_NATIVE_DOUBLE).front();
+  }
+  std::int64_t attrInt(hid_t obj, const std::string& objName, const std::string& attr) const {
+    return readAttrArray<long long>(obj, objName, attr, H5T_NATIVE_LLONG).front();
+  }
+  bool hasAttr(hid_t obj, const std::string& attr) const {
+    return H5Aexists(obj, attr.c_str()) > 0;
+  }
+
+  // Reads a string attribute stored either as variable- or fixed-length string.
+  std::string attrString(hid_t obj, const std::string& objName, const std::string& attr) const {
+    Handle a = openAttr(obj, objName, attr);
+    Handle ftype(H5Aget_type(a.get()), H5Tclose);
+    if (H5Tget_class(ftype.get()) != H5T_STRING) fail(objName + "@" + attr, "not a string");
+    return readString(ftype.get(), [&](hid_t mem, void* buf) { return H5Aread(a.get(), mem, buf); },
+                      objName + "@" + attr);
+  }
+
+  template <class ReadFn>
+  std::string readString(hid_t ftype, ReadFn read, const std::string& what) const {
+    if (H5Tis_variable_str(ftype) > 0) {
+      Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+      H5Tset_size(mem.get(), H5T_VARIABLE);
+      H5Tset_cset(mem.get(), H5Tget_cset(ftype));
+      char* s = nullptr;
+      if (read(mem.get(), &s) < 0) fail(what, "cannot read string");
+      std::string out = s ? s : "";
+      H5free_memory(s);
+      return out;
+    }
+    std::size_t size = H5Tget_size(ftype);
+    Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(mem.get(), size + 1);
+    H5Tset_strpad(mem.get(), H5T_STR_NULLTERM);
+    std::vector<char> buf(size + 1, '\0');
+    if (read(mem.get(), buf.data()) < 0) fail(what, "cannot read string");
+    return std::string(buf.data());
+  }
+
+  std::string datasetString(const std::string& name) const {
+    Handle d = openDataset(name);
+    Handle ftype(H5Dget_type(d.get()), H5Tclose);
+    if (H5Tget_class(ftype.get()) != H5T_STRING) fail(name, "not a string dataset");
+    return readString(
+        ftype.get(),
+        [&](hid_t mem, void* buf) { return H5Dread(d.get(), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf); },
+        name);
+  }
+
+  Handle openGroup(const std::string& name) const {
+    if (!exists(name)) fail(name, "group missing");
+    Handle g(H5Gopen2(file.get(), name.c_str(), H5P_DEFAULT), H5Gclose);
+    if (!g.valid()) fail(name, "cannot open group");
+    return g;
+  }
+};
+
+std::string RunReader::frameGroupName(int k) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "/frames/%06d", k);
+  return buf;
+}
+
+RunReader::RunReader(const std::string& path) : path_(path), impl_(std::make_unique<Impl>()) {
+  SilenceHdf5Errors quiet;
+  impl_->path = path;
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw RunFileError(path, "", "cannot open file (missing or unreadable)");
+  }
+  if (H5Fis_hdf5(path.c_str()) <= 0)
+    throw RunFileError(path, "", "not an HDF5 file (expected a chipdem run.h5)");
+  impl_->file = Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!impl_->file.valid()) throw RunFileError(path, "", "cannot open HDF5 file");
+  hid_t f = impl_->file.get();
+  if (!impl_->hasAttr(f, "format"))
+    throw RunFileError(path, "/@format",
+                       "not a chipdem run file (root attribute `format` missing)");
+  std::string format = impl_->attrString(f, "/", "format");
+  if (format != "chipdem-run")
+    throw RunFileError(path, "/@format",
+                       "not a chipdem run file (format is \"" + format + "\", expected \"chipdem-run\")");
+  static_.path = path;
+  static_.format_version = static_cast<int>(impl_->attrInt(f, "/", "format_version"));
+  if (static_.format_version != 1)
+    throw RunFileError(path, "/@format_version",
+                       "unsupported format_version " + std::to_string(static_.format_version) +
+                           " (this reader knows 1)");
+  if (impl_->hasAttr(f, "program_version"))
+    static_.program_version = impl_->attrString(f, "/", "program_version");
+
+  if (impl_->exists("/scene")) {
+    Handle scene = impl_->openGroup("/scene");
+    if (impl_->hasAttr(scene.get(), "source"))
+      static_.scene_source = impl_->attrString(scene.get(), "/scene", "source");
+    if (impl_->hasAttr(scene.get(), "preset"))
+      static_.scene_preset = impl_->attrString(scene.get(), "/scene", "preset");
+    if (impl_->exists("/scene/resolved_toml"))
+      static_.scene_resolved_toml = impl_->datasetString("/scene/resolved_toml");
+  }
+
+  {
+    Handle g = impl_->openGroup("/geometry");
+    auto a = [&](const char* n) { return impl_->attrDouble(g.get(), "/geometry", n); };
+    RunGeometry& geo = static_.geometry;
+    geo.workpiece_width_m = a("workpiece_width_m");
+    geo.workpiece_height_m = a("workpiece_height_m");
+    geo.thickness_m = a("thickness_m");
+    geo.machined_surface_y_m = a("machined_surface_y_m");
+    geo.depth_of_cut_m = a("depth_of_cut_m");
+    geo.cut_length_m = a("cut_length_m");
+    geo.disc_diameter_m = a("disc_diameter_m");
+    geo.fibre_orientation_deg = a("fibre_orientation_deg");
+    geo.rake_angle_deg = a("rake_angle_deg");
+    geo.clearance_angle_deg = a("clearance_angle_deg");
+    geo.edge_radius_m = a("edge_radius_m");
+    geo.cutting_speed_m_per_s = a("cutting_speed_m_per_s");
+    geo.time_step_s = a("time_step_s");
+  }
+
+  static_.radius_m = impl_->readArray<double>("/particles/radius_m", H5T_NATIVE_DOUBLE, 0);
+  const std::size_t n = static_.radius_m.size();
+  static_.kind = impl_->readArray<std::uint8_t>("/particles/kind", H5T_NATIVE_UINT8, 0, n);
+  static_.clamped = impl_->readArray<std::uint8_t>("/particles/clamped", H5T_NATIVE_UINT8, 0, n);
+  static_.initial_position_m = impl_->readVec2d("/particles/initial_position_m", n);
+  static_.tool_outline_m = impl_->readVec2d("/tool/outline_m");
+  if (static_.tool_outline_m.size() < 3)
+    throw RunFileError(path, "/tool/outline_m", "outline needs at least 3 points");
+
+  if (impl_->exists("/frames")) {
+    Handle g = impl_->openGroup("/frames");
+    int count = impl_->hasAttr(g.get(), "count")
+                    ? static_cast<int>(impl_->attrInt(g.get(), "/frames", "count"))
+                    : 0;
+    // An interrupted run may have a count ahead of the groups written: keep what is there.
+    int present = 0;
+    while (present < count && impl_->exists(frameGroupName(present))) ++present;
+    frame_count_ = present;
+  }
+}
+
+RunReader::~RunReader() = default;
+
+FrameState RunReader::readFrame(int k) const {
+  SilenceHdf5Errors quiet;
+  if (k < 0 || k >= frame_count_)
+    throw RunFileError(path_, "/frames",
+                       "frame " + std::to_string(k) + " out of range (file has " +
+                           std::to_string(frame_count_) + " frames)");
+  const std::string g = frameGroupName(k);
+  Handle grp = impl_->openGroup(g);
+  FrameState fs;
+  fs.index = k;
+  fs.time_s = impl_->attrDouble(grp.get(), g, "time_s");
+  fs.step = impl_->attrInt(grp.get(), g, "step");
+  fs.cut_length_m = impl_->attrDouble(grp.get(), g, "cut_length_m");
+  fs.F_c_N_per_mm = impl_->attrDouble(grp.get(), g, "F_c_N_per_mm");
+  fs.F_t_N_per_mm = impl_->attrDouble(grp.get(), g, "F_t_N_per_mm");
+  auto tp = impl_->readAttrArray<double>(grp.get(), g, "tool_position_m", H5T_NATIVE_DOUBLE);
+  if (tp.size() != 2) throw RunFileError(path_, g + "@tool_position_m", "expected 2 values");
+  fs.tool_position_m = {tp[0], tp[1]};
+  const std::size_t n = static_.particleCount();
+  fs.position_m = impl_->readVec2d(g + "/position_m", n);
+  fs.rotation_rad = impl_->readArray<double>(g + "/rotation_rad", H5T_NATIVE_DOUBLE, 0, n);
+  auto v = impl_->readArray<float>(g + "/velocity_m_per_s", H5T_NATIVE_FLOAT, 2, n);
+  fs.velocity_m_per_s.resize(n);
+  for (std::size_t i = 0; i < n; ++i) fs.velocity_m_per_s[i] = {v[2 * i], v[2 * i + 1]};
+  fs.damage = impl_->readArray<float>(g + "/damage", H5T_NATIVE_FLOAT, 0, n);
+  fs.stress_MPa = impl_->readArray<float>(g + "/stress_MPa", H5T_NATIVE_FLOAT, 0, n);
+  return fs;
+}
+
+ForceSeries RunReader::readForces() const {
+  SilenceHdf5Errors quiet;
+  ForceSeries s;
+  if (!impl_->exists("/forces")) return s;
+  s.time_s = impl_->readArray<double>("/forces/time_s", H5T_NATIVE_DOUBLE, 0);
+  const std::size_t t = s.time_s.size();
+  s.cut_length_mm = impl_->readArray<double>("/forces/cut_length_mm", H5T_NATIVE_DOUBLE, 0, t);
+  s.F_c_N_per_mm = impl_->readArray<double>("/forces/F_c_N_per_mm", H5T_NATIVE_DOUBLE, 0, t);
+  s.F_t_N_per_mm = impl_->readArray<double>("/forces/F_t_N_per_mm", H5T_NATIVE_DOUBLE, 0, t);
+  return s;
+}
+
+ToolPath RunReader::readToolPath() const {
+  SilenceHdf5Errors quiet;
+  ToolPath p;
+  if (!impl_->exists("/tool/time_s")) return p;
+  p.time_s = impl_->readArray<double>("/tool/time_s", H5T_NATIVE_DOUBLE, 0);
+  p.position_m = impl_->readVec2d("/tool/position_m", p.time_s.size());
+  return p;
+}
+
+ToolContour RunReader::readToolContour() const {
+  SilenceHdf5Errors quiet;
+  ToolContour c;
+  if (!impl_->exists("/tool/contour")) return c;
+  const std::string g = "/tool/contour/";
+  c.s_m = impl_->readArray<double>(g + "s_m", H5T_NATIVE_DOUBLE, 0);
+  const std::size_t b = c.s_m.size();
+  c.normal_pressure_MPa = impl_->readArray<double>(g + "normal_pressure_MPa", H5T_NATIVE_DOUBLE, 0, b);
+  c.shear_stress_MPa = impl_->readArray<double>(g + "shear_stress_MPa", H5T_NATIVE_DOUBLE, 0, b);
+  c.abrasion_index_J_per_m2 =
+      impl_->readArray<double>(g + "abrasion_index_J_per_m2", H5T_NATIVE_DOUBLE, 0, b);
+  return c;
+}
+
+std::optional<BondTable> RunReader::readBonds() const {
+  SilenceHdf5Errors quiet;
+  if (!impl_->exists("/bonds")) return std::nullopt;
+  BondTable b;
+  b.i = impl_->readArray<std::int32_t>("/bonds/i", H5T_NATIVE_INT32, 0);
+  const std::size_t m = b.i.size();
+  b.j = impl_->readArray<std::int32_t>("/bonds/j", H5T_NATIVE_INT32, 0, m);
+  b.type = impl_->readArray<std::uint8_t>("/bonds/type", H5T_NATIVE_UINT8, 0, m);
+  b.broken_time_s = impl_->readArray<double>("/bonds/broken_time_s", H5T_NATIVE_DOUBLE, 0, m);
+  b.failure_mode = impl_->readArray<std::uint8_t>("/bonds/failure_mode", H5T_NATIVE_UINT8, 0, m);
+  const auto n = static_cast<std::int64_t>(static_.particleCount());
+  for (std::size_t k = 0; k < m; ++k)
+    if (b.i[k] < 0 || b.i[k] >= n || b.j[k] < 0 || b.j[k] >= n)
+      throw RunFileError(path_, "/bonds/i", "bond " + std::to_string(k) + " names a particle out of range");
+  return b;
+}
+
+std::optional<EnergySeries> RunReader::readEnergy() const {
+  SilenceHdf5Errors quiet;
+  if (!impl_->exists("/energy")) return std::nullopt;
+  EnergySeries e;
+  const std::string g = "/energy/";
+  e.time_s = impl_->readArray<double>(g + "time_s", H5T_NATIVE_DOUBLE, 0);
+  const std::size_t t = e.time_s.size();
+  auto r = [&](const char* n) { return impl_->readArray<double>(g + n, H5T_NATIVE_DOUBLE, 0, t); };
+  e.kinetic_J_per_mm = r("kinetic_J_per_mm");
+  e.bond_J_per_mm = r("bond_J_per_mm");
+  e.contact_J_per_mm = r("contact_J_per_mm");
+  e.damping_dissipated_J_per_mm = r("damping_dissipated_J_per_mm");
+  e.friction_dissipated_J_per_mm = r("friction_dissipated_J_per_mm");
+  e.fracture_dissipated_J_per_mm = r("fracture_dissipated_J_per_mm");
+  e.tool_work_J_per_mm = r("tool_work_J_per_mm");
+  e.balance_error = r("balance_error");
+  return e;
+}
+
+std::optional<RunSummary> RunReader::readSummary() const {
+  SilenceHdf5Errors quiet;
+  if (!impl_->exists("/summary")) return std::nullopt;
+  Handle g = impl_->openGroup("/summary");
+  hid_t id = g.get();
+  RunSummary s;
+  // A summary written by a failing run may lack some statistics: read what is there.
+  auto d = [&](const char* n, double& out) {
+    if (impl_->hasAttr(id, n)) out = impl_->attrDouble(id, "/summary", n);
+  };
+  auto i = [&](const char* n, std::int64_t& out) {
+    if (impl_->hasAttr(id, n)) out = impl_->attrInt(id, "/summary", n);
+  };
+  s.status = impl_->attrString(id, "/summary", "status");
+  if (impl_->hasAttr(id, "message")) s.message = impl_->attrString(id, "/summary", "message");
+  d("mean_F_c_N_per_mm", s.mean_F_c_N_per_mm);
+  d("std_F_c_N_per_mm", s.std_F_c_N_per_mm);
+  d("mean_F_t_N_per_mm", s.mean_F_t_N_per_mm);
+  d("std_F_t_N_per_mm", s.std_F_t_N_per_mm);
+  i("bonds_broken", s.bonds_broken);
+  i("bonds_broken_fibre", s.bonds_broken_fibre);
+  i("bonds_broken_matrix", s.bonds_broken_matrix);
+  i("bonds_broken_interface", s.bonds_broken_interface);
+  i("bonds_broken_tensile", s.bonds_broken_tensile);
+  i("bonds_broken_shear", s.bonds_broken_shear);
+  i("particles", s.particles);
+  i("bonds", s.bonds);
+  i("steps", s.steps);
+  i("chip_particles", s.chip_particles);
+  d("time_step_s", s.time_step_s);
+  d("simulated_time_s", s.simulated_time_s);
+  d("wall_time_s", s.wall_time_s);
+  d("particle_steps_per_s", s.particle_steps_per_s);
+  d("energy_balance_error", s.energy_balance_error);
+  d("mass_scaling_factor", s.mass_scaling_factor);
+  return s;
+}
+
+}  // namespace chipdem::io
