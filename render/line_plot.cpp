@@ -1,0 +1,242 @@
+#include "render/line_plot.h"
+
+#include <vtkAxis.h>
+#include <vtkBrush.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContextScene.h>
+#include <vtkContextView.h>
+#include <vtkDoubleArray.h>
+#include <vtkImageData.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkPlotArea.h>
+#include <vtkPlotLine.h>
+#include <vtkPlotPoints.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <stdexcept>
+
+#include "render/frame_renderer.h"
+#include "render/headless_context.h"
+
+namespace chipdem::render {
+
+namespace {
+const Rgb8 kPalette[] = {{31, 100, 180}, {214, 95, 20}, {40, 150, 60},
+                         {180, 40, 50},  {120, 80, 170}, {110, 110, 110}};
+
+vtkSmartPointer<vtkTable> makeTable(const std::vector<double>& x, const std::vector<double>& y,
+                                    const std::string& xn, const std::string& yn) {
+  auto t = vtkSmartPointer<vtkTable>::New();
+  auto ax = vtkSmartPointer<vtkDoubleArray>::New();
+  ax->SetName(xn.c_str());
+  auto ay = vtkSmartPointer<vtkDoubleArray>::New();
+  ay->SetName(yn.c_str());
+  t->AddColumn(ax);
+  t->AddColumn(ay);
+  t->SetNumberOfRows(static_cast<vtkIdType>(x.size()));
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    t->SetValue(static_cast<vtkIdType>(i), 0, x[i]);
+    t->SetValue(static_cast<vtkIdType>(i), 1, y[i]);
+  }
+  return t;
+}
+
+void styleAxis(vtkAxis* a, const std::string& title, int font) {
+  a->SetTitle(title);
+  a->GetTitleProperties()->SetFontSize(font);
+  a->GetTitleProperties()->SetBold(false);
+  a->GetTitleProperties()->SetColor(0, 0, 0);
+  a->GetLabelProperties()->SetFontSize(font - 2);
+  a->GetLabelProperties()->SetColor(0.1, 0.1, 0.1);
+  a->GetGridPen()->SetColor(220, 220, 220, 255);
+}
+}  // namespace
+
+LinePlot::LinePlot(std::string title, std::string x_title, std::string y_title)
+    : title_(std::move(title)), x_title_(std::move(x_title)), y_title_(std::move(y_title)) {}
+
+LinePlot& LinePlot::add(PlotSeries s) {
+  if (s.x.size() != s.y.size())
+    throw std::invalid_argument("plot series \"" + s.name + "\": x and y lengths differ");
+  if (!s.y_error.empty() && s.y_error.size() != s.y.size())
+    throw std::invalid_argument("plot series \"" + s.name + "\": y_error length differs");
+  series_.push_back(std::move(s));
+  return *this;
+}
+LinePlot& LinePlot::add(PlotBand b) {
+  bands_.push_back(std::move(b));
+  return *this;
+}
+LinePlot& LinePlot::setXRange(double lo, double hi) {
+  x_range_ = {lo, hi};
+  return *this;
+}
+LinePlot& LinePlot::setYRange(double lo, double hi) {
+  y_range_ = {lo, hi};
+  return *this;
+}
+
+vtkSmartPointer<vtkImageData> LinePlot::render(int w, int h) const {
+  if (w <= 0 || h <= 0) throw std::invalid_argument("plot size must be positive");
+  OffscreenWindow window(w, h);
+  auto view = vtkSmartPointer<vtkContextView>::New();
+  view->SetRenderWindow(window.window());
+  view->GetRenderer()->SetBackground(1, 1, 1);
+  auto chart = vtkSmartPointer<vtkChartXY>::New();
+  view->GetScene()->AddItem(chart);
+  const int font = std::max(10, h / 36);
+  chart->SetTitle(title_);
+  chart->GetTitleProperties()->SetFontSize(font + 2);
+  chart->GetTitleProperties()->SetColor(0, 0, 0);
+  styleAxis(chart->GetAxis(vtkAxis::BOTTOM), x_title_, font);
+  styleAxis(chart->GetAxis(vtkAxis::LEFT), y_title_, font);
+  chart->SetShowLegend(true);
+  chart->GetLegend()->GetLabelProperties()->SetFontSize(font - 1);
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+
+  std::size_t colourIndex = 0;
+  auto nextColour = [&](const std::optional<Rgb8>& c) {
+    return c ? *c : kPalette[colourIndex++ % (sizeof kPalette / sizeof kPalette[0])];
+  };
+  // vtkPlot keeps a pointer to its table: keep them alive until rendered.
+  std::vector<vtkSmartPointer<vtkTable>> tables;
+
+  for (const PlotBand& b : bands_) {
+    const Rgb8 c = b.colour ? *b.colour : Rgb8{120, 120, 120};
+    auto t = vtkSmartPointer<vtkTable>::New();
+    for (const char* n : {"x", "low", "high"}) {
+      auto a = vtkSmartPointer<vtkDoubleArray>::New();
+      a->SetName(n);
+      t->AddColumn(a);
+    }
+    t->SetNumberOfRows(2);
+    t->SetValue(0, 0, b.x_from);
+    t->SetValue(1, 0, b.x_to);
+    for (vtkIdType r = 0; r < 2; ++r) {
+      t->SetValue(r, 1, b.y_low);
+      t->SetValue(r, 2, b.y_high);
+    }
+    tables.push_back(t);
+    auto* area = vtkPlotArea::SafeDownCast(chart->AddPlot(vtkChart::AREA));
+    area->SetInputData(t);
+    area->SetInputArray(0, "x");
+    area->SetInputArray(1, "low");
+    area->SetInputArray(2, "high");
+    area->SetColor(c.r, c.g, c.b, 60);
+    area->GetBrush()->SetColor(c.r, c.g, c.b, 60);
+    area->SetLabel(b.name);
+    if (b.centre_line_y) {
+      auto tl = makeTable({b.x_from, b.x_to}, {*b.centre_line_y, *b.centre_line_y}, "x", "y");
+      tables.push_back(tl);
+      vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+      line->SetInputData(tl, 0, 1);
+      line->SetColor(c.r, c.g, c.b, 255);
+      line->SetWidth(1.5f);
+      line->GetPen()->SetLineType(vtkPen::DASH_LINE);
+      line->SetLabel(b.name + " (mean)");
+    }
+  }
+
+  for (const PlotSeries& s : series_) {
+    const Rgb8 c = nextColour(s.colour);
+    auto t = makeTable(s.x, s.y, x_title_, s.name);
+    tables.push_back(t);
+    if (s.style != PlotSeries::Style::kPoints) {
+      vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+      line->SetInputData(t, 0, 1);
+      line->SetColor(c.r, c.g, c.b, 255);
+      line->SetWidth(s.line_width);
+      line->SetLabel(s.name);
+      if (auto* pl = vtkPlotLine::SafeDownCast(line))
+        pl->SetMarkerStyle(s.style == PlotSeries::Style::kLineAndPoints ? vtkPlotPoints::CIRCLE
+                                                                         : vtkPlotPoints::NONE);
+    } else {
+      vtkPlot* pts = chart->AddPlot(vtkChart::POINTS);
+      pts->SetInputData(t, 0, 1);
+      pts->SetColor(c.r, c.g, c.b, 255);
+      pts->SetLabel(s.name);
+      vtkPlotPoints::SafeDownCast(pts)->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+    }
+    if (!s.y_error.empty()) {
+      // Error bars: one segment per point, drawn as a line plot of point pairs (no poly-line).
+      std::vector<double> ex, ey;
+      for (std::size_t i = 0; i < s.x.size(); ++i) {
+        ex.push_back(s.x[i]);
+        ey.push_back(s.y[i] - s.y_error[i]);
+        ex.push_back(s.x[i]);
+        ey.push_back(s.y[i] + s.y_error[i]);
+      }
+      auto te = makeTable(ex, ey, "x", s.name + " error");
+      tables.push_back(te);
+      auto* bars = vtkPlotLine::SafeDownCast(chart->AddPlot(vtkChart::LINE));
+      bars->SetInputData(te, 0, 1);
+      bars->SetPolyLine(false);
+      bars->SetColor(c.r, c.g, c.b, 255);
+      bars->SetWidth(1.0f);
+      bars->SetLabel(s.name + " +- error");
+      bars->SetLegendVisibility(false);
+    }
+  }
+
+  if (x_range_) {
+    chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
+    chart->GetAxis(vtkAxis::BOTTOM)->SetRange(x_range_->first, x_range_->second);
+  }
+  if (y_range_) {
+    chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
+    chart->GetAxis(vtkAxis::LEFT)->SetRange(y_range_->first, y_range_->second);
+  }
+  return window.renderToImage();
+}
+
+void LinePlot::writePng(const std::string& path, int w, int h) const {
+  auto img = render(w, h);
+  render::writePng(img, path);
+}
+
+void LinePlot::writeCsv(const std::string& path) const {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot write CSV (folder missing or not writable)");
+  out << std::setprecision(10);
+  auto quote = [](const std::string& s) {
+    std::string q = "\"";
+    for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    return q + "\"";
+  };
+  bool shared = !series_.empty();
+  for (const auto& s : series_) shared = shared && s.x == series_.front().x;
+  if (shared) {
+    out << quote(x_title_);
+    for (const auto& s : series_) {
+      out << ',' << quote(s.name);
+      if (!s.y_error.empty()) out << ',' << quote(s.name + " error");
+    }
+    out << '\n';
+    for (std::size_t i = 0; i < series_.front().x.size(); ++i) {
+      out << series_.front().x[i];
+      for (const auto& s : series_) {
+        out << ',' << s.y[i];
+        if (!s.y_error.empty()) out << ',' << s.y_error[i];
+      }
+      out << '\n';
+    }
+  } else {
+    out << "series," << quote(x_title_) << ',' << quote(y_title_) << ",error\n";
+    for (const auto& s : series_)
+      for (std::size_t i = 0; i < s.x.size(); ++i)
+        out << quote(s.name) << ',' << s.x[i] << ',' << s.y[i] << ','
+            << (s.y_error.empty() ? 0.0 : s.y_error[i]) << '\n';
+  }
+  if (!out) throw std::runtime_error(path + ": writing CSV failed");
+}
+
+}  // namespace chipdem::render

@@ -1,0 +1,166 @@
+// Image regression: the synthetic mid-cut state in every colour mode, and one plot, against
+// tests/baselines/*.png. Regenerate: CHIPDEM_REGENERATE_BASELINES=1 chipdem_render_tests.
+#include <gtest/gtest.h>
+#include <cmath>
+#include <vtkImageData.h>
+
+#include "render/color_modes.h"
+#include "render/frame_renderer.h"
+#include "render/line_plot.h"
+#include "render/run_plots.h"
+#include "test_support.h"
+
+namespace chipdem::render {
+namespace {
+
+using testing::compareWithBaseline;
+using testing::testScene;
+
+constexpr int kW = 480, kH = 270;
+
+vtkSmartPointer<vtkImageData> renderScene(const std::string& mode, const io::FrameState& frame) {
+  RenderOptions o;
+  o.width_px = kW;
+  o.height_px = kH;
+  o.color_mode = mode;
+  FrameRenderer r(o);
+  r.setBonds(&testScene().bonds);
+  return r.render(testScene().run, frame);
+}
+
+class ColourModeImage : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ColourModeImage, MatchesBaseline) {
+  auto img = renderScene(GetParam(), testScene().frame);
+  ASSERT_EQ(img->GetDimensions()[0], kW);
+  ASSERT_EQ(img->GetDimensions()[1], kH);
+  auto cmp = compareWithBaseline(img, "frame_" + GetParam());
+  EXPECT_TRUE(cmp.same) << cmp.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllModes, ColourModeImage,
+                         ::testing::Values("camera", "material", "damage", "velocity", "stress"),
+                         [](const auto& info) { return info.param; });
+
+TEST(ColourModeRegistry, EveryModeIsTestedAndDocumented) {
+  ASSERT_EQ(colorModes().size(), 5u);
+  for (const auto& m : colorModes()) {
+    EXPECT_FALSE(m.description.empty()) << m.name;
+    io::FrameState f = testScene().frame;
+    auto res = m.colorize({testScene().run, f, &testScene().bonds, std::nullopt});
+    EXPECT_EQ(res.rgb.size(), testScene().run.particleCount()) << m.name;
+    EXPECT_EQ(res.legend.has_value(), m.has_legend) << m.name;
+  }
+  EXPECT_EQ(findColorMode("nope"), nullptr);
+  EXPECT_EQ(colorModeNames(), "camera, material, damage, velocity, stress");
+}
+
+TEST(CameraMode, FibresDarkerThanMatrixAndDeterministic) {
+  const auto& s = testScene();
+  const auto* cam = findColorMode("camera");
+  auto a = cam->colorize({s.run, s.frame, nullptr, std::nullopt});
+  auto b = cam->colorize({s.run, s.frame, nullptr, std::nullopt});
+  EXPECT_TRUE(a.rgb == b.rgb);
+  double fibre = 0, matrix = 0;
+  int nf = 0, nm = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); ++i) {
+    if (s.frame.damage[i] > 0.05) continue;
+    (s.run.kind[i] == 0 ? fibre : matrix) += a.rgb[i].g;
+    (s.run.kind[i] == 0 ? nf : nm) += 1;
+  }
+  ASSERT_GT(nf, 100);
+  ASSERT_GT(nm, 100);
+  EXPECT_LT(fibre / nf + 50, matrix / nm);
+}
+
+TEST(PlotImage, ForcePlotMatchesBaseline) {
+  io::ForceSeries f;
+  for (int i = 0; i < 60; ++i) {
+    f.time_s.push_back(i * 1e-6);
+    f.cut_length_mm.push_back(i * 2e-3);
+    const double ramp = std::min(1.0, i / 15.0);
+    f.F_c_N_per_mm.push_back(40 * ramp + 4 * std::sin(i * 0.9));
+    f.F_t_N_per_mm.push_back(12 * ramp + 2 * std::cos(i * 1.3));
+  }
+  io::RunSummary sum;
+  sum.status = "completed";
+  sum.mean_F_c_N_per_mm = 40.1;
+  sum.std_F_c_N_per_mm = 2.8;
+  sum.mean_F_t_N_per_mm = 12.0;
+  sum.std_F_t_N_per_mm = 1.4;
+  LinePlot p = forcePlot(f, &sum, 0.048, 0.118);
+  auto img = p.render(kW, kH);
+  auto cmp = compareWithBaseline(img, "plot_forces");
+  EXPECT_TRUE(cmp.same) << cmp.message;
+}
+
+TEST(PlotImage, ErrorBarsAndPointsRender) {
+  LinePlot p("F_c against fibre angle", "fibre orientation (deg)", "F_c (N/mm)");
+  PlotSeries s;
+  s.name = "F_c";
+  s.x = {0, 45, 90, 135};
+  s.y = {30, 42, 55, 48};
+  s.y_error = {2, 3, 4, 3};
+  s.style = PlotSeries::Style::kLineAndPoints;
+  p.add(s);
+  auto img = p.render(320, 180);
+  EXPECT_EQ(img->GetDimensions()[0], 320);
+  PlotSeries bad;
+  bad.x = {1, 2};
+  bad.y = {1};
+  EXPECT_THROW(p.add(bad), std::invalid_argument);
+}
+
+// The comparison must be able to fail: one particle moved, one colour changed.
+TEST(ImageCompare, DetectsOneMovedParticle) {
+  const auto base = renderScene("camera", testScene().frame);
+  io::FrameState moved = testScene().frame;
+  // A fibre disc in the view, moved by three diameters.
+  const auto& run = testScene().run;
+  std::size_t pick = 0;
+  for (std::size_t i = 0; i < run.particleCount(); ++i) {
+    const auto& p = moved.position_m[i];
+    if (run.kind[i] == 0 && std::fabs(p[0] - moved.tool_position_m[0] - 80e-6) < 5e-6 &&
+        std::fabs(p[1] - moved.tool_position_m[1] + 30e-6) < 5e-6) {
+      pick = i;
+      break;
+    }
+  }
+  ASSERT_NE(pick, 0u);
+  moved.position_m[pick][0] += 3 * run.geometry.disc_diameter_m;
+  moved.position_m[pick][1] += 3 * run.geometry.disc_diameter_m;
+  const auto changed = renderScene("camera", moved);
+  const double err = testing::imageError(changed, base);
+  EXPECT_GT(err, testing::kImageDiffThreshold) << "a moved particle went unnoticed";
+  const double same = testing::imageError(renderScene("camera", testScene().frame), base);
+  EXPECT_LE(same, testing::kImageDiffThreshold);
+}
+
+TEST(ImageCompare, DetectsOneChangedColour) {
+  const auto base = renderScene("material", testScene().frame);
+  // Recolour by turning one matrix particle (in view) into a clamped one.
+  SyntheticRun s = testScene();
+  std::size_t pick = 0;
+  for (std::size_t i = 0; i < s.run.particleCount(); ++i) {
+    const auto& p = s.frame.position_m[i];
+    if (s.run.kind[i] == 1 && !s.run.clamped[i] &&
+        std::fabs(p[0] - s.frame.tool_position_m[0] - 120e-6) < 5e-6 &&
+        std::fabs(p[1] - s.frame.tool_position_m[1] + 20e-6) < 5e-6) {
+      pick = i;
+      break;
+    }
+  }
+  ASSERT_NE(pick, 0u);
+  s.run.clamped[pick] = 1;
+  RenderOptions o;
+  o.width_px = kW;
+  o.height_px = kH;
+  o.color_mode = "material";
+  FrameRenderer r(o);
+  r.setBonds(&s.bonds);
+  const auto changed = r.render(s.run, s.frame);
+  EXPECT_GT(testing::imageError(changed, base), testing::kImageDiffThreshold);
+}
+
+}  // namespace
+}  // namespace chipdem::render
