@@ -118,10 +118,10 @@ vtkSmartPointer<vtkImageData> LinePlot::render(int w, int h) const {
       a->SetName(n);
       t->AddColumn(a);
     }
-    t->SetNumberOfRows(2);
-    t->SetValue(0, 0, b.x_from);
-    t->SetValue(1, 0, b.x_to);
-    for (vtkIdType r = 0; r < 2; ++r) {
+    const vtkIdType rows = 11;
+    t->SetNumberOfRows(rows);
+    for (vtkIdType r = 0; r < rows; ++r) {
+      t->SetValue(r, 0, b.x_from + (b.x_to - b.x_from) * double(r) / (rows - 1));
       t->SetValue(r, 1, b.y_low);
       t->SetValue(r, 2, b.y_high);
     }
@@ -131,8 +131,7 @@ vtkSmartPointer<vtkImageData> LinePlot::render(int w, int h) const {
     area->SetInputArray(0, "x");
     area->SetInputArray(1, "low");
     area->SetInputArray(2, "high");
-    area->SetColor(c.r, c.g, c.b, 60);
-    area->GetBrush()->SetColor(c.r, c.g, c.b, 60);
+    area->SetColor(c.r, c.g, c.b, 70);
     area->SetLabel(b.name);
     if (b.centre_line_y) {
       auto tl = makeTable({b.x_from, b.x_to}, {*b.centre_line_y, *b.centre_line_y}, "x", "y");
@@ -142,7 +141,7 @@ vtkSmartPointer<vtkImageData> LinePlot::render(int w, int h) const {
       line->SetColor(c.r, c.g, c.b, 255);
       line->SetWidth(1.5f);
       line->GetPen()->SetLineType(vtkPen::DASH_LINE);
-      line->SetLabel(b.name + " (mean)");
+      line->SetLegendVisibility(false);
     }
   }
 

@@ -58,6 +58,7 @@ void writeOgv(const std::vector<std::string>& frames, const fs::path& tmp, doubl
   int w = -1, h = -1;
   bool started = false;
   for (const auto& f : frames) {
+    if (!reader->CanReadFile(f.c_str())) throw MovieError(f + ": not a readable PNG frame");
     reader->SetFileName(f.c_str());
     reader->Update();
     vtkImageData* img = reader->GetOutput();

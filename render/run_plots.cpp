@@ -29,8 +29,8 @@ LinePlot forcePlot(const io::ForceSeries& f, const io::RunSummary* summary, doub
   if (summary) {
     const double mc = summary->mean_F_c_N_per_mm, sc = summary->std_F_c_N_per_mm;
     const double mt = summary->mean_F_t_N_per_mm, st = summary->std_F_t_N_per_mm;
-    p.add(PlotBand{"steady F_c mean +- std", from_mm, to_mm, mc - sc, mc + sc, mc, blue});
-    p.add(PlotBand{"steady F_t mean +- std", from_mm, to_mm, mt - st, mt + st, mt, orange});
+    p.add(PlotBand{"F_c steady mean +/- std", from_mm, to_mm, mc - sc, mc + sc, mc, blue});
+    p.add(PlotBand{"F_t steady mean +/- std", from_mm, to_mm, mt - st, mt + st, mt, orange});
   }
   p.add(std::move(fc));
   p.add(std::move(ft));

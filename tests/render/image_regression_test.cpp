@@ -2,6 +2,7 @@
 // tests/baselines/*.png. Regenerate: CHIPDEM_REGENERATE_BASELINES=1 chipdem_render_tests.
 #include <gtest/gtest.h>
 #include <cmath>
+#include <iostream>
 #include <vtkImageData.h>
 
 #include "render/color_modes.h"
@@ -132,26 +133,31 @@ TEST(ImageCompare, DetectsOneMovedParticle) {
   const auto changed = renderScene("camera", moved);
   const double err = testing::imageError(changed, base);
   EXPECT_GT(err, testing::kImageDiffThreshold) << "a moved particle went unnoticed";
+  std::cout << "thresholded error for one moved particle: " << err << '\n';
   const double same = testing::imageError(renderScene("camera", testScene().frame), base);
   EXPECT_LE(same, testing::kImageDiffThreshold);
 }
 
 TEST(ImageCompare, DetectsOneChangedColour) {
   const auto base = renderScene("material", testScene().frame);
-  // Recolour by turning one matrix particle (in view) into a clamped one.
+  // Recolour one matrix particle (in view, away from the crack) as broken-interface red.
   SyntheticRun s = testScene();
   std::size_t pick = 0;
   for (std::size_t i = 0; i < s.run.particleCount(); ++i) {
     const auto& p = s.frame.position_m[i];
     if (s.run.kind[i] == 1 && !s.run.clamped[i] &&
-        std::fabs(p[0] - s.frame.tool_position_m[0] - 120e-6) < 5e-6 &&
-        std::fabs(p[1] - s.frame.tool_position_m[1] + 20e-6) < 5e-6) {
+        std::fabs(p[0] - s.frame.tool_position_m[0] - 120e-6) < 8e-6 &&
+        std::fabs(p[1] - s.frame.tool_position_m[1] + 20e-6) < 8e-6) {
       pick = i;
       break;
     }
   }
-  ASSERT_NE(pick, 0u);
-  s.run.clamped[pick] = 1;
+  ASSERT_NE(pick, 0u) << "no matrix particle found at the probe position";
+  s.bonds.i.push_back(static_cast<std::int32_t>(pick));
+  s.bonds.j.push_back(static_cast<std::int32_t>(pick));
+  s.bonds.type.push_back(2);
+  s.bonds.broken_time_s.push_back(0.0);
+  s.bonds.failure_mode.push_back(1);
   RenderOptions o;
   o.width_px = kW;
   o.height_px = kH;
@@ -159,7 +165,14 @@ TEST(ImageCompare, DetectsOneChangedColour) {
   FrameRenderer r(o);
   r.setBonds(&s.bonds);
   const auto changed = r.render(s.run, s.frame);
-  EXPECT_GT(testing::imageError(changed, base), testing::kImageDiffThreshold);
+  vtkSmartPointer<vtkImageData> diff;
+  const double err = testing::imageError(changed, base, &diff);
+  if (err <= testing::kImageDiffThreshold) {
+    writePng(changed, testing::outputDir() + "/changed_colour.rendered.png");
+    writePng(diff, testing::outputDir() + "/changed_colour.diff.png");
+  }
+  EXPECT_GT(err, testing::kImageDiffThreshold) << "particle " << pick;
+  std::cout << "thresholded error for one recoloured particle: " << err << '\n';
 }
 
 }  // namespace
