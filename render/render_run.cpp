@@ -94,6 +94,12 @@ RenderRunResult renderRunFrames(const std::string& path, const RenderRunOptions&
                            std::to_string(opt.render.width_px) + "x" +
                            std::to_string(opt.render.height_px));
   const FrameRange range = FrameRange::parse(opt.frames);
+  if (!opt.movie_path.empty() && !(opt.fps > 0))
+    throw RenderInputError("frame rate must be positive, got " + std::to_string(opt.fps));
+  io::RunReader reader(path);
+  const std::vector<int> frames = range.resolve(reader.frameCount());
+  prepareOutputFolder(opt.out_dir);
+  // After the output folder exists (the movie often goes into it), before any frame is drawn.
   if (!opt.movie_path.empty()) {
     try {
       checkMovieTarget(opt.movie_path, opt.fps);
@@ -101,9 +107,6 @@ RenderRunResult renderRunFrames(const std::string& path, const RenderRunOptions&
       throw RenderInputError(e.what());
     }
   }
-  io::RunReader reader(path);
-  const std::vector<int> frames = range.resolve(reader.frameCount());
-  prepareOutputFolder(opt.out_dir);
 
   const auto bonds = reader.readBonds();
   FrameRenderer renderer(opt.render);

@@ -1,0 +1,12 @@
+# Benchmarks (Google Benchmark, only when found).
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(STATUS "Google Benchmark not found: bench/ skipped")
+  return()
+endif()
+if(TARGET render)
+  add_executable(chipdem_bench_render bench_render.cpp)
+  target_link_libraries(chipdem_bench_render PRIVATE render benchmark::benchmark)
+  # Renders, so it must export the GLX shim (render/headless_context.cpp).
+  chipdem_enable_render_shim(chipdem_bench_render)
+endif()
