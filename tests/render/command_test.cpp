@@ -22,7 +22,7 @@ using testing::outputDir;
 
 const std::string& runFile() {
   static const std::string p = [] {
-    std::string path = outputDir() + "/cmd_run.h5";
+    std::string path = outputDir() + "/cmd_run." + std::to_string(::getpid()) + ".h5";
     testing::writeRunFile(path, testing::testScene(), 3);
     return path;
   }();

@@ -2,6 +2,7 @@
 // and the errors for missing and foreign files.
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -20,7 +21,7 @@ using render::testing::writeRunFile;
 
 std::string roundTripFile() {
   static const std::string path = [] {
-    std::string p = outputDir() + "/reader_roundtrip.h5";
+    std::string p = outputDir() + "/reader_roundtrip." + std::to_string(::getpid()) + ".h5";
     writeRunFile(p, testScene(), 3);
     return p;
   }();
