@@ -23,6 +23,7 @@ using testing::outputDir;
 const std::string& runFile() {
   static const std::string p = [] {
     std::string path = outputDir() + "/cmd_run." + std::to_string(::getpid()) + ".h5";
+    static testing::RemoveAtExit cleanup{path};
     testing::writeRunFile(path, testing::testScene(), 3);
     return path;
   }();

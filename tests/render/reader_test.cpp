@@ -22,6 +22,7 @@ using render::testing::writeRunFile;
 std::string roundTripFile() {
   static const std::string path = [] {
     std::string p = outputDir() + "/reader_roundtrip." + std::to_string(::getpid()) + ".h5";
+    static render::testing::RemoveAtExit cleanup{p};
     writeRunFile(p, testScene(), 3);
     return p;
   }();

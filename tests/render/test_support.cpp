@@ -22,6 +22,11 @@ std::string outputDir() {
   return d;
 }
 
+RemoveAtExit::~RemoveAtExit() {
+  std::error_code ec;
+  fs::remove(path, ec);
+}
+
 bool regenerateBaselines() {
   const char* v = std::getenv("CHIPDEM_REGENERATE_BASELINES");
   return v && std::string(v) == "1";

@@ -17,6 +17,12 @@ namespace chipdem::render::testing {
 inline constexpr double kImageDiffThreshold = 0.5;
 
 std::string outputDir();  // created on first use
+
+// Deletes a (per-process) scratch file when the test program ends.
+struct RemoveAtExit {
+  std::string path;
+  ~RemoveAtExit();
+};
 bool regenerateBaselines();  // env CHIPDEM_REGENERATE_BASELINES=1
 
 struct ImageComparison {
