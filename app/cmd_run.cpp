@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
@@ -14,6 +15,7 @@
 #include "engine/scene/scene_loader.h"
 #include "engine/scene/scene_printer.h"
 #ifdef CHIPDEM_HAVE_RENDER
+#include "render/movie_writer.h"
 #include "render/render_run.h"
 #endif
 
@@ -49,6 +51,23 @@ int prepareOutDir(const std::string& dir) {
   }
   return kExitOk;
 }
+
+#ifdef CHIPDEM_HAVE_RENDER
+// `--render`: frames in DIR/frames/, a movie (mp4 when ffmpeg is installed, else ogv) and the
+// force and tool-contour plots in DIR/plots/.
+int renderAfterRun(const std::string& h5_path, const std::string& out_dir, bool quiet) {
+  namespace fs = std::filesystem;
+  render::RenderRunOptions opt;
+  opt.out_dir = (fs::path(out_dir) / "frames").string();
+  opt.movie_path =
+      (fs::path(out_dir) / (render::ffmpegAvailable() ? "movie.mp4" : "movie.ogv")).string();
+  if (!quiet) opt.log = &std::cout;
+  std::ostringstream sink;
+  std::ostream& out = quiet ? static_cast<std::ostream&>(sink) : std::cout;
+  if (int rc = render::renderCommand(h5_path, opt, out, std::cerr); rc != 0) return rc;
+  return render::plotCommand(h5_path, (fs::path(out_dir) / "plots").string(), out, std::cerr);
+}
+#endif
 
 int exitCodeFor(RunStatus s) {
   switch (s) {
@@ -122,7 +141,7 @@ int runCommand(const RunArgs& a) {
     std::cerr << "chipdem run: " << outcome.summary.message << "\n";
 #ifdef CHIPDEM_HAVE_RENDER
   if (a.render && outcome.summary.frames > 0) {
-    if (int rc = renderAfterRun(outcome.h5_path, a.out_dir); rc != 0) return rc;
+    if (int rc = renderAfterRun(outcome.h5_path, a.out_dir, a.quiet); rc != 0) return rc;
   }
 #endif
   return exitCodeFor(outcome.summary.status);

@@ -183,6 +183,7 @@ struct RunReader::Impl {
     Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
     H5Tset_size(mem.get(), size + 1);
     H5Tset_strpad(mem.get(), H5T_STR_NULLTERM);
+    H5Tset_cset(mem.get(), H5Tget_cset(ftype));  // HDF5 will not convert between char sets
     std::vector<char> buf(size + 1, '\0');
     if (read(mem.get(), buf.data()) < 0) fail(what, "cannot read string");
     return std::string(buf.data());
@@ -338,7 +339,10 @@ ToolPath RunReader::readToolPath() const {
   ToolPath p;
   if (!impl_->exists("/tool/time_s")) return p;
   p.time_s = impl_->readArray<double>("/tool/time_s", H5T_NATIVE_DOUBLE, 0);
-  p.position_m = impl_->readVec2d("/tool/position_m", p.time_s.size());
+  const auto x = impl_->readArray<double>("/tool/position_x_m", H5T_NATIVE_DOUBLE, 0);
+  const auto y = impl_->readArray<double>("/tool/position_y_m", H5T_NATIVE_DOUBLE, 0);
+  p.position_m.reserve(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) p.position_m.push_back({x[k], y[k]});
   return p;
 }
 

@@ -191,14 +191,15 @@ void writeRunFile(const std::string& path, const SyntheticRun& s, int frames) {
     H g = group(file.id, "tool");
     vec2(g.id, "outline_m", s.run.tool_outline_m);
     std::vector<double> t(samples);
-    std::vector<io::Vec2d> p(samples);
+    std::vector<double> px(samples), py(samples);
     for (int i = 0; i < samples; ++i) {
       t[i] = i * 1e-6;
-      p[i] = {s.frame.tool_position_m[0] + i * 1e-6 * geo.cutting_speed_m_per_s,
-              s.frame.tool_position_m[1]};
+      px[i] = s.frame.tool_position_m[0] + i * 1e-6 * geo.cutting_speed_m_per_s;
+      py[i] = s.frame.tool_position_m[1];
     }
     f64(g.id, "time_s", t);
-    vec2(g.id, "position_m", p);
+    f64(g.id, "position_x_m", px);
+    f64(g.id, "position_y_m", py);
     H c = group(g.id, "contour");
     std::vector<double> sm, pn, sh, ab;
     for (int i = 0; i < 21; ++i) {

@@ -180,7 +180,7 @@ TEST(SceneSchema, PhysicalRangesOfNamedKeys) {
 }
 
 TEST(SceneSchema, LengthsModuliStrengthsDensitiesAndSpeedsMustBePositive) {
-  const std::set<std::string> may_be_zero = {"tool.edge_radius_um", "cut.start_gap_um", "specimen.margin_ahead_mm",
+  const std::set<std::string> may_be_zero = {"tool.edge_radius_um", "cut.start_gap_um", "specimen.margin_ahead_mm", "specimen.margin_behind_mm",
                                              "numerics.global_damping_per_us"};  // a rate: 0 is "none"
   const std::vector<std::string> positive_units = {"_um", "_mm", "_GPa", "_MPa", "_kg_per_m3", "_m_per_s", "_us"};
   int checked = 0;
