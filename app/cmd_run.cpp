@@ -117,7 +117,6 @@ int runCommand(const RunArgs& a) {
   }
   if (int rc = prepareOutDir(a.out_dir); rc != kExitOk) return rc;
   if (a.threads > 0) scene.numerics.threads = a.threads;
-  if (scene.numerics.threads > 0) omp_set_num_threads(scene.numerics.threads);
 
   RunOptions opt;
   opt.out_dir = a.out_dir;

@@ -10,3 +10,7 @@ if(TARGET render)
   # Renders, so it must export the GLX shim (render/headless_context.cpp).
   chipdem_enable_render_shim(chipdem_bench_render)
 endif()
+
+# Time-step throughput (particle-steps/s) on the default cutting scene, per preset and threads.
+add_executable(chipdem_bench_cut bench_cut.cpp)
+target_link_libraries(chipdem_bench_cut PRIVATE engine benchmark::benchmark OpenMP::OpenMP_CXX)

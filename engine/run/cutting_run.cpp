@@ -1,5 +1,7 @@
 #include "engine/run/cutting_run.h"
 
+#include <omp.h>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -50,6 +52,10 @@ long chipParticles(const World& w, double surface_y) {
   return n;
 }
 
+// Below this size the OpenMP barriers of the step cost more than the work they share
+// (measured: 2 threads slower than 1 at 1.6k particles on 2 cores, bench/bench_cut.cpp).
+constexpr std::size_t kParallelMinParticles = 20000;
+
 long stepsPer(double interval_s, double dt) {
   return std::max(1L, static_cast<long>(std::llround(interval_s / dt)));
 }
@@ -67,6 +73,10 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
   World& w = setup.world;
   const CuttingGeometry& g = setup.geometry;
   const double dt = setup.params.time_step;
+  if (scene.numerics.threads > 0)
+    omp_set_num_threads(scene.numerics.threads);
+  else if (w.particles.size() < kParallelMinParticles)
+    omp_set_num_threads(1);  // results do not depend on the thread count, only the speed does
   {
     std::ostringstream s;
     s << w.particles.size() << " particles, " << w.bonds.size() << " bonds; critical step "

@@ -191,8 +191,8 @@ void Simulation::computeBondForces() {
         b.dissipation_power[k] = 0;
         // The compression part stays as crack-face contact energy (see World::crack_contact).
         const double stretch = in.rel_position.norm() - in.rest_length;
-        const double k_axial = section.youngs_modulus * section.area() / in.rest_length;
-        const double kept = stretch < 0 ? 0.5 * k_axial * stretch * stretch : 0.0;
+        const double k_crack = w_.crack_contact[b.type[k]].normal_stiffness;
+        const double kept = stretch < 0 ? 0.5 * k_crack * stretch * stretch : 0.0;
         events.push_back({static_cast<std::int32_t>(k), r.energy - kept});
         continue;
       }
@@ -362,25 +362,26 @@ void Simulation::checkInvariants() {
   if (max_overlap_fraction_seen_ <= params_.max_overlap_fraction) return;
   // Find the worst particle only now (rare): scan pairs and tool contacts in order.
   const ParticleArrays& p = w_.particles;
-  long worst_particle = -1;
+  long worst_particle = -1, worst_partner = -1;  // partner -2: the tool
   double worst = 0;
   for (std::size_t k = 0; k < w_.pairs.size(); ++k) {
     const auto i = w_.pairs.i[k], j = w_.pairs.j[k];
     if (w_.pairs.bond[k] >= 0 && !w_.bonds.broken[w_.pairs.bond[k]]) continue;
     const double ov = (p.radius[i] + p.radius[j] - std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i])) /
                       std::min(p.radius[i], p.radius[j]);
-    if (ov > worst) { worst = ov; worst_particle = i; }
+    if (ov > worst) { worst = ov; worst_particle = i; worst_partner = j; }
   }
   if (w_.tool.shape)
     for (const auto i : w_.tool.candidates) {
       const double ov =
           (p.radius[i] - w_.tool.shape->proximity(Vec2(p.x[i], p.y[i]) - w_.tool.position).distance) /
           p.radius[i];
-      if (ov > worst) { worst = ov; worst_particle = i; }
+      if (ov > worst) { worst = ov; worst_particle = i; worst_partner = -2; }
     }
   std::ostringstream s;
-  s << "overlap of " << max_overlap_fraction_seen_ << " radii exceeds numerics.max_overlap_fraction = "
-    << params_.max_overlap_fraction
+  s << "overlap of " << max_overlap_fraction_seen_ << " radii with "
+    << (worst_partner == -2 ? std::string("the tool") : "particle " + std::to_string(worst_partner))
+    << " exceeds numerics.max_overlap_fraction = " << params_.max_overlap_fraction
     << " (contact too soft for the load, or time step too large)";
   throw SimulationError(steps_, worst_particle, s.str());
 }

@@ -55,7 +55,9 @@ void World::deriveCrackContacts() {
       const double ratio = particle_contact.normal_stiffness > 0
                                ? particle_contact.tangential_stiffness / particle_contact.normal_stiffness
                                : 0.5;
-      c.normal_stiffness = s.youngs_modulus * s.area() / length;
+      // Never softer than an ordinary contact: crack faces must not interpenetrate more.
+      c.normal_stiffness =
+          std::max(s.youngs_modulus * s.area() / length, particle_contact.normal_stiffness);
       c.tangential_stiffness = ratio * c.normal_stiffness;
     }
     crack_contact[t] = c;

@@ -44,8 +44,9 @@ struct World {
   PairList pairs;
   ToolState tool;
   ContactParams particle_contact;
-  // Crack faces: a pair whose bond has broken touches with that bond's axial stiffness, so a
-  // bond that fails in compression hands its compression energy to the contact unchanged.
+  // Crack faces: a pair whose bond has broken touches with that bond's axial stiffness (or the
+  // particle contact's, if stiffer), so a bond that fails in compression hands its compression
+  // energy on to the contact instead of releasing a disc pair deep in overlap.
   std::array<ContactParams, kBondTypeCount> crack_contact{};
   double thickness = 0;  // out-of-plane thickness, m
   // Static gather index of bonds: particle p has entries [bond_offset[p], bond_offset[p+1])

@@ -38,7 +38,7 @@ struct ContactsSpec {
   std::string normal_law = "linear-dashpot";
   std::string tangential_law = "incremental-coulomb";
   std::string cohesive_law = "none";
-  double normal_modulus_GPa = 20;          // K = modulus * out-of-plane thickness
+  double normal_modulus_GPa = 100;         // K = modulus * out-of-plane thickness
   double tangential_stiffness_ratio = 0.5; // K_t / K
   double damping_ratio = 0.3;              // alpha of the seed paper
   double friction_coefficient = 0.4;       // particle-particle mu

@@ -1,0 +1,107 @@
+// Throughput of the DEM time step on the default cutting scene, per preset and thread count.
+//   ./build/bench/chipdem_bench_cut
+//   BM_CutStep/<preset>/<threads>: one iteration is a batch of kStepsPerBatch Simulation::step()
+//                                  calls with the tool already in the material (chip formation
+//                                  and tool contact under way).
+// Counters: particle_steps_per_s (rate), particles, ns_per_particle_step.
+// The scene is built and warmed up once per preset (outside any timed region): steps are run,
+// on one thread, until the tool's x position exceeds kWarmupCutFraction of the
+// cut length. The benchmarks of a preset share that simulation, so later ones continue the cut.
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "engine/run/cutting_setup.h"
+#include "engine/run/simulation.h"
+#include "engine/scene/scene_loader.h"
+
+namespace {
+
+constexpr long kStepsPerBatch = 2000;
+constexpr double kWarmupCutFraction = 0.3;
+
+struct WarmCut {
+  std::unique_ptr<chipdem::CuttingSetup> setup;  // owns the World the Simulation refers to
+  std::unique_ptr<chipdem::Simulation> sim;
+  long warmup_steps = 0;
+};
+
+WarmCut& warmCut(const std::string& preset) {
+  static std::map<std::string, WarmCut> cache;
+  WarmCut& c = cache[preset];
+  if (c.sim) return c;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  chipdem::SceneSources sources;
+  sources.preset = preset;
+  const chipdem::SceneSpec scene = chipdem::loadScene(sources);
+  c.setup = std::make_unique<chipdem::CuttingSetup>(chipdem::buildCuttingSetup(scene));
+  c.sim = std::make_unique<chipdem::Simulation>(c.setup->world, c.setup->params);
+  const auto t1 = std::chrono::steady_clock::now();
+
+  // One thread: on a small machine a busy second core makes the team's barriers very slow.
+  omp_set_num_threads(1);
+  const double warm_x = kWarmupCutFraction * c.setup->geometry.cut_length;
+  while (c.setup->world.tool.position.x() <= warm_x && c.sim->steps() < c.setup->total_steps)
+    c.sim->step();
+  c.warmup_steps = c.sim->steps();
+  const auto t2 = std::chrono::steady_clock::now();
+
+  std::fprintf(stderr,
+               "[%s] %zu particles, setup %.1f s, warm-up %ld steps (of %ld) in %.1f s, "
+               "tool x = %.3g m (cut length %.3g m)\n",
+               preset.c_str(), c.setup->world.particles.size(),
+               std::chrono::duration<double>(t1 - t0).count(), c.warmup_steps,
+               c.setup->total_steps, std::chrono::duration<double>(t2 - t1).count(),
+               c.setup->world.tool.position.x(), c.setup->geometry.cut_length);
+  return c;
+}
+
+void BM_CutStep(benchmark::State& state, const std::string& preset) {
+  WarmCut& c = warmCut(preset);
+  const int threads = static_cast<int>(state.range(0));
+  omp_set_num_threads(threads);
+  c.sim->step();  // let the team of this thread count start outside the timed loop
+
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    for (long i = 0; i < kStepsPerBatch; ++i) c.sim->step();
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const double particles = static_cast<double>(c.setup->world.particles.size());
+  const double particle_steps =
+      particles * static_cast<double>(kStepsPerBatch) * static_cast<double>(state.iterations());
+  state.counters["particles"] = particles;
+  state.counters["particle_steps_per_s"] =
+      benchmark::Counter(particle_steps, benchmark::Counter::kIsRate);
+  // Wall time of the timed loop over the particle-steps it ran (an inverted kIsRate counter
+  // would print with an "s" suffix).
+  state.counters["ns_per_particle_step"] = seconds * 1e9 / particle_steps;
+  state.counters["threads"] = threads;
+  state.counters["tool_x_um"] = c.setup->world.tool.position.x() * 1e6;
+  state.SetLabel(preset + ", " + std::to_string(kStepsPerBatch) + " steps/iter");
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_CutStep, preview, std::string("preview"))
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(10);  // 2 x 20000 steps of the ~137000 left after the warm-up
+BENCHMARK_CAPTURE(BM_CutStep, default, std::string("default"))
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(5);
+
+BENCHMARK_MAIN();

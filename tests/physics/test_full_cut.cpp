@@ -1,0 +1,66 @@
+// Short preview cuts at the four canonical fibre orientations: each runs to completion, forms
+// a chip, pushes back on the tool, keeps its energy balance, and repeats bit for bit.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "engine/io/run_reader.h"
+#include "engine/run/cutting_run.h"
+#include "engine/scene/scene_loader.h"
+
+namespace chipdem {
+namespace {
+
+namespace fs = std::filesystem;
+
+SceneSpec shortCut(double theta_deg) {
+  SceneSources src;
+  src.preset = "preview";
+  src.overrides = {"cut.cut_length_mm=0.1", "specimen.fibre_orientation_deg=" + std::to_string(theta_deg)};
+  return loadScene(src);
+}
+
+RunOutcome runInto(const SceneSpec& scene, const std::string& name) {
+  const fs::path dir = fs::path(CHIPDEM_BINARY_DIR) / "test_output" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  return runCut(scene, opt);
+}
+
+class FullCut : public ::testing::TestWithParam<double> {};
+
+TEST_P(FullCut, RunsFormsAChipAndResistsTheTool) {
+  const double theta = GetParam();
+  const SceneSpec scene = shortCut(theta);
+  const RunOutcome out = runInto(scene, "full_cut_" + std::to_string(int(theta)));
+  const RunSummary& s = out.summary;
+  ASSERT_EQ(s.status, RunStatus::Completed) << s.message;
+  EXPECT_GT(s.chip_particles, 0) << "no disc left the original free surface";
+  EXPECT_GT(s.mean_F_c_N_per_mm, 0.0);
+  EXPECT_GT(s.bonds_broken, 0);
+  EXPECT_LT(s.energy_balance_error, scene.numerics.max_energy_balance_error);
+  // The file the run wrote reads back with the same summary and one frame per interval.
+  io::RunReader reader(out.h5_path);
+  EXPECT_EQ(reader.frameCount(), s.frames);
+  const auto summary = reader.readSummary();
+  ASSERT_TRUE(summary.has_value());
+  EXPECT_EQ(summary->mean_F_c_N_per_mm, s.mean_F_c_N_per_mm);
+}
+INSTANTIATE_TEST_SUITE_P(Orientations, FullCut, ::testing::Values(0.0, 45.0, 90.0, 135.0));
+
+TEST(FullCut, RepeatedRunIsBitIdentical) {
+  const SceneSpec scene = shortCut(45.0);
+  const RunOutcome a = runInto(scene, "repeat_a");
+  const RunOutcome b = runInto(scene, "repeat_b");
+  io::RunReader ra(a.h5_path), rb(b.h5_path);
+  ASSERT_EQ(ra.frameCount(), rb.frameCount());
+  const auto last = ra.frameCount() - 1;
+  EXPECT_EQ(ra.readFrame(last).position_m, rb.readFrame(last).position_m);
+  EXPECT_EQ(ra.readForces().F_c_N_per_mm, rb.readForces().F_c_N_per_mm);
+  EXPECT_EQ(ra.readForces().F_t_N_per_mm, rb.readForces().F_t_N_per_mm);
+}
+
+}  // namespace
+}  // namespace chipdem
