@@ -1,0 +1,8 @@
+# Command-line tests: drive the real executable as a user would.
+set(CLI_TEST_ENV "CHIPDEM=$<TARGET_FILE:chipdem>")
+foreach(name bad_input interrupt print_scene)
+  add_test(NAME cli.${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh $<TARGET_FILE:chipdem>
+                   ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300 LABELS cli)
+endforeach()
