@@ -10,6 +10,7 @@ using CommandAction = std::function<int()>;
 
 // Registers `chipdem run`; the returned action runs when that subcommand was chosen.
 CommandAction registerRunCommand(CLI::App& app);
+CommandAction registerCalibrateCommand(CLI::App& app);
 #ifdef CHIPDEM_HAVE_RENDER
 CommandAction registerRenderCommand(CLI::App& app);
 CommandAction registerPlotCommand(CLI::App& app);

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
 
   std::map<std::string, CommandAction> actions;
   actions["run"] = registerRunCommand(app);
+  actions["calibrate"] = registerCalibrateCommand(app);
 #ifdef CHIPDEM_HAVE_RENDER
   actions["render"] = registerRenderCommand(app);
   actions["plot"] = registerPlotCommand(app);

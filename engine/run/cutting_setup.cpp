@@ -51,6 +51,24 @@ double bondDampingTime(const BeamSection& s, double length, double light_mass, d
 
 }  // namespace
 
+void applyMaterial(const SceneSpec& scene, World& w) {
+  const double d = scene.specimen.disc_diameter_um * 1e-6;
+  const BondsSpec& bs = scene.bonds;
+  w.bonds.sections[static_cast<int>(BondType::Fibre)] = sectionFrom(bs.fibre, d, w.thickness);
+  w.bonds.sections[static_cast<int>(BondType::Matrix)] = sectionFrom(bs.matrix, d, w.thickness);
+  w.bonds.sections[static_cast<int>(BondType::Interface)] =
+      sectionFrom(bs.interface, d, w.thickness);
+  const double light_mass = *std::min_element(w.particles.mass.begin(), w.particles.mass.end());
+  for (int t = 0; t < kBondTypeCount; ++t)
+    w.bonds.damping_time_by_type[t] =
+        bondDampingTime(w.bonds.sections[t], d, light_mass, bs.damping_ratio);
+  w.finaliseBonds();
+  const ContactsSpec& cs = scene.contacts;
+  w.particle_contact = contactFrom(cs.normal_modulus_GPa, cs.tangential_stiffness_ratio,
+                                   cs.damping_ratio, cs.friction_coefficient, w.thickness);
+  w.deriveCrackContacts();
+}
+
 CuttingSetup buildCuttingSetup(const SceneSpec& scene) {
   CuttingSetup out;
   CuttingGeometry& g = out.geometry;
@@ -84,21 +102,8 @@ CuttingSetup buildCuttingSetup(const SceneSpec& scene) {
   if (w.particles.size() == 0)
     throw std::invalid_argument("the workpiece holds no disc: enlarge it or refine the discs");
 
-  const BondsSpec& bs = scene.bonds;
-  w.bonds.sections[static_cast<int>(BondType::Fibre)] = sectionFrom(bs.fibre, d, g.thickness);
-  w.bonds.sections[static_cast<int>(BondType::Matrix)] = sectionFrom(bs.matrix, d, g.thickness);
-  w.bonds.sections[static_cast<int>(BondType::Interface)] =
-      sectionFrom(bs.interface, d, g.thickness);
-  const double light_mass = *std::min_element(w.particles.mass.begin(), w.particles.mass.end());
-  for (int t = 0; t < kBondTypeCount; ++t)
-    w.bonds.damping_time_by_type[t] =
-        bondDampingTime(w.bonds.sections[t], d, light_mass, bs.damping_ratio);
-  w.finaliseBonds();
+  applyMaterial(scene, w);
 
-  const ContactsSpec& cs = scene.contacts;
-  w.particle_contact = contactFrom(cs.normal_modulus_GPa, cs.tangential_stiffness_ratio,
-                                   cs.damping_ratio, cs.friction_coefficient, g.thickness);
-  w.deriveCrackContacts();
   const ToolSpec& ts = scene.tool;
   w.tool.shape.emplace(toolGeometryFrom(ts));
   w.tool.contact = contactFrom(ts.normal_modulus_GPa, ts.tangential_stiffness_ratio,

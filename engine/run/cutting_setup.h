@@ -31,6 +31,10 @@ struct CuttingSetup {
 // std::invalid_argument only for combinations the validator cannot see (e.g. no particles).
 CuttingSetup buildCuttingSetup(const SceneSpec& scene);
 
+// Bond sections, damping and contact laws of the scene's material onto a built lattice
+// (particles and bonds present, thickness set); finalises the bonds.
+void applyMaterial(const SceneSpec& scene, World& world);
+
 // Cut length achieved with the tool reference point at x (0 before it reaches the workpiece).
 inline double cutLengthAt(double tool_x) { return tool_x > 0 ? tool_x : 0.0; }
 
