@@ -1,3 +1,8 @@
+# Side by side with LAMMPS (issue 6): the chipdem driver of bench/compare-lammps. Plain
+# executable (no Google Benchmark), so it is built whether or not that library is found.
+add_executable(chipdem_compare_granular compare_lammps.cpp)
+target_link_libraries(chipdem_compare_granular PRIVATE engine OpenMP::OpenMP_CXX)
+
 # Benchmarks (Google Benchmark, only when found).
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
