@@ -30,6 +30,12 @@ struct BeamBondResult {
   double dissipation_power;  // W, >= 0
 };
 
+// x wrapped to [-pi, pi]; glibc's std::remainder is slow enough to dominate the bond loop.
+inline double wrapAngle(double x) {
+  constexpr double kTwoPi = 2 * M_PI;
+  return x - kTwoPi * std::nearbyint(x / kTwoPi);
+}
+
 inline BeamBondResult evaluateBeamBond(const BeamBondInput& in, const BeamSection& s,
                                        double damping_time) {
   const double L = in.rel_position.norm();
@@ -41,8 +47,8 @@ inline BeamBondResult evaluateBeamBond(const BeamBondInput& in, const BeamSectio
   const double stretch = L - L0;
   const double stretch_rate = in.rel_velocity.dot(e);
   // Wrapped so a fragment spinning as a rigid body does not see a 2 pi jump at phi = +-pi.
-  const double psi_i = std::remainder(in.theta_i - phi, 2 * M_PI);
-  const double psi_j = std::remainder(in.theta_j - phi, 2 * M_PI);
+  const double psi_i = wrapAngle(in.theta_i - phi);
+  const double psi_j = wrapAngle(in.theta_j - phi);
   const double psi_i_rate = in.omega_i - phi_rate, psi_j_rate = in.omega_j - phi_rate;
 
   const double k_axial = s.youngs_modulus * s.area() / L0;

@@ -38,7 +38,11 @@ Simulation::Simulation(World& world, const SimulationParams& params)
   broken_by_thread_.resize(omp_get_max_threads());
   rebuildPairs();
   rebuildToolCandidates();
+  // Forces at t = 0 with a zero step: springs and energy accounts must not advance yet.
+  const double dt = params_.time_step;
+  params_.time_step = 0;
   computeForces();
+  params_.time_step = dt;
 }
 
 void Simulation::step() {
@@ -230,14 +234,18 @@ void Simulation::computeContactForces() {
     const ContactParams& law = w_.contactLawFor(c.bond[k]);
     const std::int32_t i = c.i[k], j = c.j[k];
     const Vec2 d(p.x[j] - p.x[i], p.y[j] - p.y[i]);
-    const double dist = d.norm();
-    const double overlap = p.radius[i] + p.radius[j] - dist;
-    if (overlap <= 0) {
+    const double reach = p.radius[i] + p.radius[j];
+    const double dist_sq = d.squaredNorm();
+    if (dist_sq >= reach * reach) {
       // Separation releases the tangential spring.
-      c.friction_work[k] = 0.5 * law.tangential_stiffness * c.spring[k] * c.spring[k];
-      c.spring[k] = 0;
+      if (c.spring[k] != 0) {
+        c.friction_work[k] = 0.5 * law.tangential_stiffness * c.spring[k] * c.spring[k];
+        c.spring[k] = 0;
+      }
       continue;
     }
+    const double dist = std::sqrt(dist_sq);
+    const double overlap = reach - dist;
     worst = std::max(worst, overlap / std::min(p.radius[i], p.radius[j]));
     const Vec2 nrm = d / dist, tan = perp(nrm);
     // Contact point mid-overlap: lever arms sum to the centre distance, so the pair's torques
