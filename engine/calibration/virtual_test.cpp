@@ -57,8 +57,22 @@ Specimen buildSpecimen(const SceneSpec& scene, VirtualTestKind kind, const Virtu
   }
   for (auto i : s.fixed_grip) w.particles.setClamped(i, true);
   for (auto i : s.moving_grip) w.particles.setClamped(i, true);
-  s.gauge = (shear ? height : width) - 2 * grip;
-  s.section = (shear ? width : height) * d;
+  // Gauge: between the centres of the innermost grip discs; section: the extent of the disc
+  // centres across the load plus one layer spacing (the material each layer stands for).
+  auto along = [&](std::int32_t i) { return shear ? w.particles.y[i] : w.particles.x[i]; };
+  auto across = [&](std::size_t i) { return shear ? w.particles.x[i] : w.particles.y[i]; };
+  double fixed_max = -1e300, moving_min = 1e300;
+  for (auto i : s.fixed_grip) fixed_max = std::max(fixed_max, along(i));
+  for (auto i : s.moving_grip) moving_min = std::min(moving_min, along(i));
+  s.gauge = moving_min - fixed_max;
+  std::vector<double> layers;
+  for (std::size_t i = 0; i < w.particles.size(); ++i) layers.push_back(across(i));
+  std::sort(layers.begin(), layers.end());
+  layers.erase(std::unique(layers.begin(), layers.end(),
+                           [&](double a, double b) { return std::abs(a - b) < 0.05 * d; }),
+               layers.end());
+  const double extent = layers.back() - layers.front();
+  s.section = (extent + extent / std::max<std::size_t>(1, layers.size() - 1)) * d;
   return s;
 }
 
@@ -73,12 +87,19 @@ void summarise(StressStrainCurve& c) {
   if (peak == c.stress_MPa.end()) return;
   c.strength_MPa = *peak;
   c.strain_at_peak = c.strain[peak - c.stress_MPa.begin()];
-  // Secant modulus at 30 % of the peak: robust to the start-up transient.
-  for (std::size_t k = 0; k < c.stress_MPa.size(); ++k)
-    if (c.stress_MPa[k] >= 0.3 * c.strength_MPa && c.strain[k] > 0) {
-      c.modulus_GPa = c.stress_MPa[k] / c.strain[k] * 1e-3;
-      break;
-    }
+  // Least-squares slope between 10 % and 50 % of the peak, before the peak: insensitive to
+  // the constant offset of the quasi-static damping drag and to the start-up transient.
+  const std::size_t last = peak - c.stress_MPa.begin();
+  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k <= last; ++k) {
+    if (c.stress_MPa[k] < 0.1 * c.strength_MPa || c.stress_MPa[k] > 0.5 * c.strength_MPa) continue;
+    n += 1;
+    sx += c.strain[k];
+    sy += c.stress_MPa[k];
+    sxx += c.strain[k] * c.strain[k];
+    sxy += c.strain[k] * c.stress_MPa[k];
+  }
+  if (n >= 2 && n * sxx - sx * sx > 0) c.modulus_GPa = (n * sxy - sx * sy) / (n * sxx - sx * sx) * 1e-3;
 }
 
 }  // namespace
