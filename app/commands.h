@@ -13,6 +13,7 @@ CommandAction registerRunCommand(CLI::App& app);
 #ifdef CHIPDEM_HAVE_RENDER
 CommandAction registerRenderCommand(CLI::App& app);
 CommandAction registerPlotCommand(CLI::App& app);
+CommandAction registerStudyCommand(CLI::App& app);
 #endif
 
 }  // namespace chipdem::app

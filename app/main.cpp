@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
 #ifdef CHIPDEM_HAVE_RENDER
   actions["render"] = registerRenderCommand(app);
   actions["plot"] = registerPlotCommand(app);
+  actions["study"] = registerStudyCommand(app);
 #endif
 
   try {

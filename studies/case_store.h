@@ -1,0 +1,48 @@
+#pragma once
+// A study's output folder on disk: DIR/cases/<id>/ holds scene.toml (the case's resolved scene),
+// run.h5 (+ run.xdmf), log.txt (the case process' output), outcome.txt (written by the study
+// when a case process ends without a usable run.h5) and, while it runs, running.pid.
+#include <string>
+#include <vector>
+
+#include "studies/study_cases.h"
+
+namespace chipdem::studies {
+
+std::string caseDir(const std::string& out_dir, const std::string& id);
+std::string caseScenePath(const std::string& out_dir, const std::string& id);
+std::string caseRunPath(const std::string& out_dir, const std::string& id);
+std::string caseLogPath(const std::string& out_dir, const std::string& id);
+std::string caseOutcomePath(const std::string& out_dir, const std::string& id);
+std::string casePidPath(const std::string& out_dir, const std::string& id);
+
+enum class CaseState {
+  kMissing,      // nothing on disk yet
+  kCompleted,    // run.h5 with /summary status "completed" and a matching scene
+  kFailed,       // the run (or its process) failed; message says why
+  kInterrupted,  // interrupted or killed (no /summary, unreadable run.h5): to be rerun
+  kMismatch,     // what is on disk was made with other parameters: never silently mixed
+};
+const char* caseStateName(CaseState state);
+
+struct CaseInspection {
+  CaseState state = CaseState::kMissing;
+  std::string message;                 // failure message, or the mismatch described
+  std::vector<std::string> differing;  // keys that differ (kMismatch)
+};
+
+// Looks at DIR/cases/<id>/ for `c` (never writes).
+CaseInspection inspectCase(const std::string& out_dir, const StudyCase& c);
+
+// Prepares the case folder for a (re)run: creates it, writes scene.toml, removes the outputs of
+// an earlier unfinished attempt (run.h5, run.xdmf, outcome.txt, frames/). Throws StudyError
+// when the folder cannot be written.
+void prepareCaseDir(const std::string& out_dir, const StudyCase& c);
+
+// Records why a case process ended without a usable run.h5 (read back by inspectCase).
+void writeCaseOutcome(const std::string& out_dir, const std::string& id, const std::string& message);
+
+// Case folders on disk whose id is not one of `cases` (left over from another study file).
+std::vector<std::string> staleCaseDirs(const std::string& out_dir, const std::vector<StudyCase>& cases);
+
+}  // namespace chipdem::studies

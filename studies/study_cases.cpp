@@ -1,0 +1,111 @@
+#include "studies/study_cases.h"
+
+#include <map>
+
+#include "engine/scene/scene_loader.h"
+#include "engine/scene/scene_printer.h"
+#include "studies/case_id.h"
+
+namespace chipdem::studies {
+
+namespace {
+
+using Assignment = std::vector<std::pair<std::string, SceneValue>>;
+
+void gridFrom(const StudyDefinition& study, std::size_t axis, Assignment& prefix, std::vector<Assignment>& out) {
+  if (axis == study.axes.size()) {
+    out.push_back(prefix);
+    return;
+  }
+  for (const StudyValue& value : study.axes[axis].values) {
+    prefix.emplace_back(study.axes[axis].key->key, value.value);
+    gridFrom(study, axis + 1, prefix, out);
+    prefix.pop_back();
+  }
+}
+
+std::vector<Assignment> zipped(const StudyDefinition& study) {
+  std::vector<Assignment> out(study.axes.front().values.size());
+  for (std::size_t i = 0; i < out.size(); ++i)
+    for (const StudyAxis& axis : study.axes) out[i].emplace_back(axis.key->key, axis.values[i].value);
+  return out;
+}
+
+std::string overrideText(const std::string& key, const SceneValue& value) {
+  return key + "=" + describeSceneValue(value);
+}
+
+std::string describeParameters(const Assignment& parameters) {
+  std::string text;
+  for (const auto& [key, value] : parameters) text += (text.empty() ? "" : ", ") + key + " = " + describeSceneValue(value);
+  return text;
+}
+
+SourceLocation studyLocation(const StudyDefinition& study) {
+  if (!study.axes.empty()) return study.axes.front().where;
+  return SourceLocation{study.origin, 0, 0};
+}
+
+StudyCase loadCase(const StudyDefinition& study, const Assignment& parameters) {
+  StudyCase c;
+  c.id = caseId(parameters);
+  c.parameters = parameters;
+  SceneSources sources;
+  sources.scene_file = study.scene_file;
+  sources.overrides = caseOverrides(study, parameters);
+  try {
+    c.scene = loadScene(sources);
+  } catch (const SceneError& error) {
+    throw StudyError(studyLocation(study), "case " + c.id + " (" + describeParameters(parameters) + "): " + error.what());
+  }
+  c.resolved_toml = printScene(c.scene);
+  return c;
+}
+
+}  // namespace
+
+std::vector<Assignment> combineAxes(const StudyDefinition& study) {
+  if (study.axes.empty()) return {Assignment{}};
+  if (study.combine == Combine::kZip) return zipped(study);
+  std::vector<Assignment> out;
+  Assignment prefix;
+  gridFrom(study, 0, prefix, out);
+  return out;
+}
+
+std::vector<std::string> caseOverrides(const StudyDefinition& study, const Assignment& parameters) {
+  std::vector<std::string> overrides;
+  // Through --set, the study's preset beats the base scene file's own `preset`.
+  if (study.preset) overrides.push_back(overrideText("preset", study.preset->value));
+  for (const StudyOverride& override_ : study.overrides) overrides.push_back(overrideText(override_.key->key, override_.value.value));
+  for (const auto& [key, value] : parameters) overrides.push_back(overrideText(key, value));
+  return overrides;
+}
+
+std::vector<StudyCase> expandCases(const StudyDefinition& study) {
+  std::vector<StudyCase> cases;
+  std::map<std::string, std::string> ids;  // id -> parameters
+  for (const Assignment& parameters : combineAxes(study)) {
+    StudyCase c = loadCase(study, parameters);
+    auto [it, fresh] = ids.emplace(c.id, describeParameters(parameters));
+    if (!fresh)
+      throw StudyError(studyLocation(study), "two cases have the id " + c.id + " (" + it->second + ") and (" +
+                                                 describeParameters(parameters) + "); axis values must be distinct");
+    cases.push_back(std::move(c));
+  }
+  return cases;
+}
+
+std::vector<std::string> parameterKeys(const StudyDefinition& study) {
+  std::vector<std::string> keys;
+  for (const StudyAxis& axis : study.axes) keys.push_back(axis.key->key);
+  return keys;
+}
+
+const StudyCase* findCase(const std::vector<StudyCase>& cases, const std::string& id) {
+  for (const StudyCase& c : cases)
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
+}  // namespace chipdem::studies

@@ -1,0 +1,55 @@
+#pragma once
+// A study file (TOML, see docs/studies.md): a base scene, a preset, overrides and sweep axes over
+// scene keys, combined as a full grid or zipped. Parsing checks every key and every value against
+// the scene schema (type, range, allowed names) and names file, line and key on any problem.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/scene/key_assignment.h"
+#include "studies/study_error.h"
+
+namespace chipdem::studies {
+
+// One scene value set by the study, with where the study file wrote it.
+struct StudyValue {
+  SceneValue value;
+  SourceLocation where;
+};
+
+struct StudyAxis {
+  const KeyDescriptor* key = nullptr;  // from the scene schema
+  std::vector<StudyValue> values;      // at least one, each valid for the key
+  SourceLocation where;                // of the axis' `key` entry
+};
+
+struct StudyOverride {
+  const KeyDescriptor* key = nullptr;
+  StudyValue value;
+};
+
+enum class Combine { kGrid, kZip };
+
+struct StudyDefinition {
+  std::string origin;                     // the study file as named in messages
+  std::string name;                       // `name`, else the file's stem
+  std::optional<std::string> scene_file;  // base scene, resolved against the study's folder
+  std::optional<StudyValue> preset;       // `preset`
+  std::vector<StudyOverride> overrides;   // [overrides], in file order
+  std::vector<StudyAxis> axes;            // [[axis]], in file order
+  Combine combine = Combine::kGrid;
+};
+
+// Parses study text; `origin` names it in messages, relative `scene` paths are resolved against
+// `base_dir`. Throws StudyError.
+StudyDefinition parseStudy(std::string_view text, const std::string& origin, const std::string& base_dir);
+// Reads and parses a study file. Throws StudyError (also when the file cannot be read).
+StudyDefinition loadStudyFile(const std::string& path);
+
+// The numbers of a start/stop/step range, stop included when it falls on a step (within 1e-9
+// of a step). Throws StudyError at `where` for a zero step, a step of the wrong sign, or more
+// than 10,000 values.
+std::vector<double> expandRange(double start, double stop, double step, const SourceLocation& where);
+
+}  // namespace chipdem::studies

@@ -1,0 +1,140 @@
+#include "studies/study_plots.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "engine/scene/number_format.h"
+
+namespace chipdem::studies {
+
+namespace {
+
+bool plotted(const SummaryRow& row, std::size_t x) {
+  return row.status == "completed" && !std::isnan(row.parameter_value[x]);
+}
+
+std::set<std::string> valuesOf(const StudySummary& s, std::size_t k) {
+  std::set<std::string> values;
+  for (const SummaryRow& row : s.rows)
+    if (row.status == "completed") values.insert(row.parameter_text[k]);
+  return values;
+}
+
+// Short names for curve labels: "rake 10 deg", "doc 0.05 mm", "tool.edge_radius_um 2".
+std::string shortLabel(const std::string& key, const std::string& value) {
+  if (key == "specimen.fibre_orientation_deg") return "theta " + value + " deg";
+  if (key == "tool.rake_angle_deg") return "rake " + value + " deg";
+  if (key == "cut.depth_of_cut_mm") return "doc " + value + " mm";
+  return key + " " + value;
+}
+
+// The curve a row belongs to: the values of the other parameters that vary.
+std::string groupLabel(const StudySummary& s, const SummaryRow& row, std::size_t x) {
+  std::string label;
+  for (std::size_t k = 0; k < s.parameter_keys.size(); ++k) {
+    if (k == x || valuesOf(s, k).size() < 2) continue;
+    label += (label.empty() ? "" : ", ") + shortLabel(s.parameter_keys[k], row.parameter_text[k]);
+  }
+  return label;
+}
+
+struct Curve {
+  std::vector<std::pair<double, const SummaryRow*>> points;
+};
+
+std::vector<std::pair<std::string, Curve>> curvesOf(const StudySummary& s, std::size_t x) {
+  std::vector<std::pair<std::string, Curve>> curves;  // in order of first appearance
+  for (const SummaryRow& row : s.rows) {
+    if (!plotted(row, x)) continue;
+    const std::string label = groupLabel(s, row, x);
+    auto it = std::find_if(curves.begin(), curves.end(), [&](const auto& c) { return c.first == label; });
+    if (it == curves.end()) it = curves.insert(curves.end(), {label, Curve{}});
+    it->second.points.emplace_back(row.parameter_value[x], &row);
+  }
+  for (auto& [label, curve] : curves)
+    std::stable_sort(curve.points.begin(), curve.points.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  return curves;
+}
+
+render::PlotSeries seriesOf(const std::string& force, const std::string& label, const Curve& curve, bool thrust) {
+  render::PlotSeries series;
+  series.name = force + (label.empty() ? "" : ", " + label);
+  series.style = render::PlotSeries::Style::kLineAndPoints;
+  for (const auto& [x, row] : curve.points) {
+    series.x.push_back(x);
+    series.y.push_back(thrust ? row->mean_F_t_N_per_mm : row->mean_F_c_N_per_mm);
+    series.y_error.push_back(thrust ? row->std_F_t_N_per_mm : row->std_F_c_N_per_mm);
+  }
+  return series;
+}
+
+std::string titleFor(const std::string& key, ForceComponent which) {
+  const std::string forces = which == ForceComponent::kBoth      ? "Cutting and thrust force"
+                             : which == ForceComponent::kCutting ? "Cutting force F_c"
+                                                                 : "Thrust force F_t";
+  std::string what = parameterTitle(key);
+  what = what.substr(0, what.find(" ("));
+  return forces + " vs " + what + " (steady-state mean, error bars: std)";
+}
+
+}  // namespace
+
+std::vector<std::size_t> plottableParameters(const StudySummary& s) {
+  std::vector<std::size_t> keys;
+  for (std::size_t k = 0; k < s.parameter_keys.size(); ++k) {
+    std::set<double> values;
+    for (const SummaryRow& row : s.rows)
+      if (plotted(row, k)) values.insert(row.parameter_value[k]);
+    if (values.size() >= 2) keys.push_back(k);
+  }
+  return keys;
+}
+
+std::string parameterTitle(const std::string& key) {
+  if (key == "specimen.fibre_orientation_deg") return "fibre orientation (deg)";
+  if (key == "tool.rake_angle_deg") return "rake angle (deg)";
+  if (key == "cut.depth_of_cut_mm") return "depth of cut (mm)";
+  return key;
+}
+
+std::string plotStem(const std::string& key) {
+  if (key == "specimen.fibre_orientation_deg") return "force_vs_orientation";
+  if (key == "tool.rake_angle_deg") return "force_vs_rake";
+  if (key == "cut.depth_of_cut_mm") return "force_vs_depth";
+  return "force_vs_" + key;
+}
+
+render::LinePlot forceVersusParameter(const StudySummary& s, std::size_t x, ForceComponent which) {
+  render::LinePlot plot(titleFor(s.parameter_keys[x], which), parameterTitle(s.parameter_keys[x]),
+                        "force per unit width (N/mm)");
+  for (const auto& [label, curve] : curvesOf(s, x)) {
+    if (which != ForceComponent::kThrust) plot.add(seriesOf("F_c", label, curve, false));
+    if (which != ForceComponent::kCutting) plot.add(seriesOf("F_t", label, curve, true));
+  }
+  return plot;
+}
+
+std::vector<std::string> writeStudyPlots(const StudySummary& s, const std::string& plots_dir, int w, int h) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  const auto keys = plottableParameters(s);
+  if (keys.empty()) return files;
+  fs::create_directories(plots_dir);
+  for (std::size_t x : keys) {
+    const std::string stem = (fs::path(plots_dir) / plotStem(s.parameter_keys[x])).string();
+    const render::LinePlot both = forceVersusParameter(s, x, ForceComponent::kBoth);
+    both.writePng(stem + ".png", w, h);
+    both.writeCsv(stem + ".csv");
+    files.insert(files.end(), {stem + ".png", stem + ".csv"});
+    if (curvesOf(s, x).size() <= 3) continue;
+    forceVersusParameter(s, x, ForceComponent::kCutting).writePng(stem + "_F_c.png", w, h);
+    forceVersusParameter(s, x, ForceComponent::kThrust).writePng(stem + "_F_t.png", w, h);
+    files.insert(files.end(), {stem + "_F_c.png", stem + "_F_t.png"});
+  }
+  return files;
+}
+
+}  // namespace chipdem::studies

@@ -1,0 +1,33 @@
+#pragma once
+// DIR/plots/: steady-state F_c and F_t (N/mm, std as error bars) against each swept numeric key
+// that takes more than one value (fibre orientation, rake angle, depth of cut, or any other),
+// one curve per combination of the other swept keys. Only completed cases are plotted.
+#include <string>
+#include <vector>
+
+#include "render/line_plot.h"
+#include "studies/study_summary.h"
+
+namespace chipdem::studies {
+
+enum class ForceComponent { kBoth, kCutting, kThrust };
+
+// Keys (indices into summary.parameter_keys) that have more than one numeric value among the
+// completed rows: the x axes of the plots.
+std::vector<std::size_t> plottableParameters(const StudySummary& summary);
+
+// "fibre orientation (deg)", "rake angle (deg)", "depth of cut (mm)", else the key itself.
+std::string parameterTitle(const std::string& key);
+// File stem: "force_vs_orientation", "force_vs_rake", "force_vs_depth", else "force_vs_<key>".
+std::string plotStem(const std::string& key);
+
+// The plot of `which` force component(s) against parameter `x`, a curve (per component) for each
+// combination of the other varying parameters ("rake 10 deg, doc 0.05 mm").
+render::LinePlot forceVersusParameter(const StudySummary& summary, std::size_t x, ForceComponent which);
+
+// Writes <stem>.png and <stem>.csv per plottable parameter (plus <stem>_F_c.png / _F_t.png when
+// there are more than three curves per component) into plots_dir; returns the files written.
+std::vector<std::string> writeStudyPlots(const StudySummary& summary, const std::string& plots_dir,
+                                         int width_px = 960, int height_px = 540);
+
+}  // namespace chipdem::studies

@@ -1,0 +1,59 @@
+#include "studies/study_progress.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+
+namespace chipdem::studies {
+
+StudyProgress::StudyProgress(std::ostream* terminal, int total, int already_done, int parallel)
+    : terminal_(terminal), total_(total), done_(already_done), parallel_(std::max(1, parallel)) {}
+
+void StudyProgress::started() { ++running_; }
+
+void StudyProgress::finished(bool failed, double wall_s) {
+  --running_;
+  ++done_;
+  failed_ += failed;
+  ++finished_here_;
+  finished_seconds_ += wall_s;
+  last_draw_ = {};
+  draw();
+}
+
+std::string StudyProgress::line() const {
+  std::string text = std::to_string(done_) + "/" + std::to_string(total_) + " done, " + std::to_string(running_) +
+                     " running, " + std::to_string(failed_) + " failed";
+  if (finished_here_ > 0 && done_ < total_) {
+    const double mean = finished_seconds_ / finished_here_;
+    text += ", ETA " + formatDuration(mean * std::ceil(double(total_ - done_) / parallel_));
+  }
+  return text;
+}
+
+void StudyProgress::draw() {
+  if (!terminal_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_draw_ < std::chrono::milliseconds(500)) return;
+  last_draw_ = now;
+  *terminal_ << "\r\033[Kstudy: " << line() << std::flush;
+}
+
+void StudyProgress::finish() {
+  if (!terminal_) return;
+  last_draw_ = {};
+  draw();
+  *terminal_ << "\n";
+}
+
+std::string formatDuration(double seconds) {
+  const long s = std::lround(std::max(0.0, seconds));
+  char text[32];
+  if (s < 60) std::snprintf(text, sizeof text, "%lds", s);
+  else if (s < 3600) std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
+  else std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
+  return text;
+}
+
+}  // namespace chipdem::studies

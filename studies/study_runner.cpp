@@ -1,0 +1,267 @@
+#include "studies/study_runner.h"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <ostream>
+#include <sstream>
+
+#include "engine/io/hdf5_handles.h"
+#include "render/movie_writer.h"
+#include "render/render_run.h"
+#include "studies/case_launcher.h"
+#include "studies/case_store.h"
+#include "studies/contact_sheet.h"
+#include "studies/study_plots.h"
+#include "studies/study_progress.h"
+#include "studies/study_summary.h"
+
+namespace chipdem::studies {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct NullBuffer : std::streambuf {
+  int overflow(int c) override { return c; }
+};
+
+struct Streams {
+  std::ostream& out;
+  std::ostream& err;
+};
+
+std::ostream& nullStream() {
+  static NullBuffer buffer;
+  static std::ostream stream(&buffer);
+  return stream;
+}
+
+struct LoadedStudy {
+  StudyDefinition definition;
+  std::vector<StudyCase> cases;
+};
+
+LoadedStudy loadStudy(const std::string& path) {
+  LoadedStudy study;
+  study.definition = loadStudyFile(path);
+  study.cases = expandCases(study.definition);
+  return study;
+}
+
+std::string knownIds(const std::vector<StudyCase>& cases) {
+  std::string text;
+  for (const StudyCase& c : cases) text += " " + c.id;
+  return text;
+}
+
+// The inspections of `cases`; any mismatch is an error naming every such case.
+std::map<std::string, CaseInspection> inspectAll(const std::string& out_dir, const std::vector<const StudyCase*>& cases) {
+  std::map<std::string, CaseInspection> found;
+  std::string mismatches;
+  for (const StudyCase* c : cases) {
+    found[c->id] = inspectCase(out_dir, *c);
+    if (found[c->id].state == CaseState::kMismatch) mismatches += "\n  " + found[c->id].message;
+  }
+  if (!mismatches.empty())
+    throw StudyError(out_dir + ": results on disk do not match the study file:" + mismatches);
+  return found;
+}
+
+bool needsRun(const CaseInspection& inspection, bool retry_failed) {
+  return inspection.state == CaseState::kMissing || inspection.state == CaseState::kInterrupted ||
+         (retry_failed && inspection.state == CaseState::kFailed);
+}
+
+int threadsPerCase(int jobs) { return std::max(1, availableCores() / std::max(1, jobs)); }
+
+CaseJob jobFor(const StudyRunOptions& o, const StudyCase& c, int jobs) {
+  CaseJob job;
+  job.id = c.id;
+  job.argv = {o.executable, "run", caseScenePath(o.out_dir, c.id), "--out", caseDir(o.out_dir, c.id), "--quiet"};
+  if (o.render) job.argv.push_back("--render");
+  job.log_path = caseLogPath(o.out_dir, c.id);
+  job.pid_path = casePidPath(o.out_dir, c.id);
+  // The engine picks one thread for small runs by itself; large ones share the cores.
+  job.env = {"OMP_NUM_THREADS=" + std::to_string(threadsPerCase(jobs))};
+  return job;
+}
+
+std::string lastLineOf(const std::string& path) {
+  std::ifstream file(path);
+  std::string line, last;
+  while (std::getline(file, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+// After a case process ended: a process that left no usable run.h5 gets its reason recorded.
+void recordOutcome(const StudyRunOptions& o, const StudyCase& c, const CaseProcessResult& result) {
+  const CaseInspection after = inspectCase(o.out_dir, c);
+  if (after.state == CaseState::kCompleted || after.state == CaseState::kFailed) return;
+  if (result.signal == 0 && (result.exit_code == 130 || result.exit_code == 0)) return;
+  const std::string log = lastLineOf(caseLogPath(o.out_dir, c.id));
+  if (!fs::exists(caseRunPath(o.out_dir, c.id)))
+    writeCaseOutcome(o.out_dir, c.id, "case process " + result.describe() + (log.empty() ? "" : ": " + log));
+}
+
+struct RunTally {
+  int ran = 0, skipped = 0;
+  bool interrupted = false;
+};
+
+RunTally runCases(const StudyRunOptions& o, const std::vector<const StudyCase*>& selected,
+                  const std::map<std::string, CaseInspection>& found, Streams io) {
+  RunTally tally;
+  std::vector<CaseJob> jobs;
+  std::map<std::string, const StudyCase*> by_id;
+  const int parallel = o.jobs > 0 ? o.jobs : availableCores();
+  for (const StudyCase* c : selected) {
+    if (!needsRun(found.at(c->id), o.retry_failed)) {
+      ++tally.skipped;
+      continue;
+    }
+    prepareCaseDir(o.out_dir, *c);
+    jobs.push_back(jobFor(o, *c, parallel));
+    by_id[c->id] = c;
+  }
+  StudyProgress progress(o.progress ? &io.err : nullptr, static_cast<int>(selected.size()), tally.skipped, parallel);
+  LaunchCallbacks callbacks;
+  callbacks.started = [&](const CaseJob&) { progress.started(); };
+  callbacks.finished = [&](const CaseProcessResult& r) {
+    recordOutcome(o, *by_id.at(r.id), r);
+    progress.finished(inspectCase(o.out_dir, *by_id.at(r.id)).state != CaseState::kCompleted, r.wall_s);
+  };
+  callbacks.tick = [&] { progress.draw(); };
+  const auto results = runCaseProcesses(jobs, parallel, o.stop, callbacks);
+  if (!jobs.empty()) progress.finish();
+  tally.ran = static_cast<int>(results.size());
+  tally.interrupted = o.stop && o.stop->load();
+  return tally;
+}
+
+// Frames and movie of completed cases that have none yet (cases run earlier without --render).
+void renderMissingFrames(const StudyRunOptions& o, const std::vector<StudyCase>& cases, Streams io) {
+  for (const StudyCase& c : cases) {
+    const fs::path dir = caseDir(o.out_dir, c.id);
+    if (fs::exists(dir / "frames") || inspectCase(o.out_dir, c).state != CaseState::kCompleted) continue;
+    render::RenderRunOptions options;
+    options.out_dir = (dir / "frames").string();
+    options.movie_path = (dir / (render::ffmpegAvailable() ? "movie.mp4" : "movie.ogv")).string();
+    std::ostringstream sink;
+    render::renderCommand(caseRunPath(o.out_dir, c.id), options, sink, io.err);
+    render::plotCommand(caseRunPath(o.out_dir, c.id), (dir / "plots").string(), sink, io.err);
+  }
+}
+
+std::string tileLabel(const StudyCase& c, const SummaryRow& row) {
+  return c.id + (row.status == "completed" ? "" : " (" + row.status + ")");
+}
+
+void writeSheet(const StudyRunOptions& o, const std::vector<StudyCase>& cases, const StudySummary& summary) {
+  std::vector<SheetTile> tiles;
+  for (std::size_t i = 0; i < cases.size(); ++i) tiles.push_back(SheetTile{tileLabel(cases[i], summary.rows[i]), caseRunPath(o.out_dir, cases[i].id)});
+  writeContactSheet(tiles, ContactSheetOptions{}, (fs::path(o.out_dir) / "contact_sheet.png").string());
+}
+
+void reportFailures(const StudySummary& summary, Streams io) {
+  for (const SummaryRow& row : summary.rows) {
+    if (row.status == "completed") continue;
+    io.err << "  " << row.case_id << ": " << row.status << (row.message.empty() ? "" : " (" + row.message + ")") << "\n";
+  }
+}
+
+StudyExit writeResults(const StudyRunOptions& o, const LoadedStudy& study, Streams io) {
+  for (const std::string& stale : staleCaseDirs(o.out_dir, study.cases))
+    io.err << "chipdem study: note: " << caseDir(o.out_dir, stale) << " is not a case of this study (left alone)\n";
+  const StudySummary summary = collectSummary(o.out_dir, study.definition.name, parameterKeys(study.definition), study.cases);
+  writeSummaryCsv(summary, (fs::path(o.out_dir) / "summary.csv").string());
+  writeSummaryH5(summary, (fs::path(o.out_dir) / "summary.h5").string());
+  writeStudyPlots(summary, (fs::path(o.out_dir) / "plots").string());
+  if (o.render) {
+    renderMissingFrames(o, study.cases, io);
+    writeSheet(o, study.cases, summary);
+  }
+  const std::size_t completed = summary.countWithStatus("completed");
+  io.out << "study " << study.definition.name << ": " << completed << " of " << summary.rows.size()
+         << " cases completed; wrote " << (fs::path(o.out_dir) / "summary.csv").string() << ", summary.h5, plots/"
+         << (o.render ? ", contact_sheet.png" : "") << "\n";
+  if (completed == summary.rows.size()) return StudyExit::kOk;
+  io.err << "chipdem study: " << summary.rows.size() - completed << " case(s) did not complete:\n";
+  reportFailures(summary, io);
+  return StudyExit::kCasesFailed;
+}
+
+std::vector<const StudyCase*> selectCases(const StudyRunOptions& o, const LoadedStudy& study) {
+  std::vector<const StudyCase*> selected;
+  if (!o.only_case.empty()) {
+    const StudyCase* c = findCase(study.cases, o.only_case);
+    if (!c) throw StudyError("--case " + o.only_case + ": no such case in " + study.definition.origin + "; its cases are:" + knownIds(study.cases));
+    selected.push_back(c);
+  } else {
+    for (const StudyCase& c : study.cases) selected.push_back(&c);
+  }
+  return selected;
+}
+
+void prepareOutDir(const StudyRunOptions& o) {
+  std::error_code ec;
+  fs::create_directories(fs::path(o.out_dir) / "cases", ec);
+  if (ec) throw h5::IoError("cannot create output folder '" + o.out_dir + "': " + ec.message());
+}
+
+StudyExit reportOneCase(const StudyRunOptions& o, const StudyCase& c, const RunTally& tally, Streams io) {
+  const CaseInspection after = inspectCase(o.out_dir, c);
+  io.out << c.id << ": " << caseStateName(after.state) << (tally.skipped ? " (already on disk)" : "")
+         << (after.message.empty() ? "" : " (" + after.message + ")") << "\n";
+  if (tally.interrupted) return StudyExit::kInterrupted;
+  return after.state == CaseState::kCompleted ? StudyExit::kOk : StudyExit::kCasesFailed;
+}
+
+StudyExit runChecked(const StudyRunOptions& o, Streams io) {
+  if (o.out_dir.empty()) throw StudyError("--out DIR is required (the study's output folder)");
+  if (o.collect && !o.only_case.empty()) throw StudyError("--collect and --case exclude each other");
+  const LoadedStudy study = loadStudy(o.study_file);
+  const std::vector<const StudyCase*> selected = selectCases(o, study);
+  const auto found = inspectAll(o.out_dir, selected);
+  if (o.collect) return writeResults(o, study, io);
+  if (o.executable.empty()) throw StudyError("internal: no chipdem executable to run the cases with");
+  prepareOutDir(o);
+  const RunTally tally = runCases(o, selected, found, io);
+  if (!o.only_case.empty()) return reportOneCase(o, *selected.front(), tally, io);
+  if (tally.interrupted) {
+    io.err << "chipdem study: interrupted; run the same command again to resume\n";
+    return StudyExit::kInterrupted;
+  }
+  return writeResults(o, study, io);
+}
+
+}  // namespace
+
+StudyExit listStudyCases(const std::string& study_file, std::ostream& out, std::ostream& err) {
+  try {
+    for (const StudyCase& c : loadStudy(study_file).cases) out << c.id << "\n";
+    return StudyExit::kOk;
+  } catch (const StudyError& error) {
+    err << "chipdem study: " << error.what() << "\n";
+    return StudyExit::kBadInput;
+  }
+}
+
+StudyExit runStudy(const StudyRunOptions& options) {
+  Streams io{options.out ? *options.out : nullStream(), options.err ? *options.err : nullStream()};
+  try {
+    return runChecked(options, io);
+  } catch (const StudyError& error) {
+    io.err << "chipdem study: " << error.what() << "\n";
+    return StudyExit::kBadInput;
+  } catch (const h5::IoError& error) {
+    io.err << "chipdem study: " << error.what() << "\n";
+    return StudyExit::kIoError;
+  } catch (const std::exception& error) {  // a plot or the sheet could not be written
+    io.err << "chipdem study: " << error.what() << "\n";
+    return StudyExit::kIoError;
+  }
+}
+
+}  // namespace chipdem::studies
