@@ -118,7 +118,10 @@ CaseInspection inspectCase(const std::string& out_dir, const StudyCase& c) {
     io::RunReader run(run_path);
     auto keys = differingFrom(c, run.staticData().scene_resolved_toml, run_path);
     if (!keys.empty()) return mismatch(c, std::move(keys), run_path);
-    return fromSummary(run);
+    CaseInspection result = fromSummary(run);
+    const std::string outcome = caseOutcomePath(out_dir, c.id);
+    if (result.state == CaseState::kInterrupted && fs::exists(outcome)) result.message = readText(outcome);
+    return result;
   } catch (const std::exception& error) {  // RunFileError, or HDF5 on a torn file
     return {CaseState::kInterrupted, std::string("unreadable run.h5: ") + error.what(), {}};
   }

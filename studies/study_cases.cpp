@@ -46,6 +46,22 @@ SourceLocation studyLocation(const StudyDefinition& study) {
   return SourceLocation{study.origin, 0, 0};
 }
 
+// Scene messages name an override by its --set text; say where the study file wrote it instead.
+std::string withStudyLocations(std::string message, const StudyDefinition& study, const Assignment& parameters) {
+  std::vector<std::pair<std::string, SourceLocation>> places;
+  if (study.preset) places.emplace_back(overrideText("preset", study.preset->value), study.preset->where);
+  for (const StudyOverride& o : study.overrides) places.emplace_back(overrideText(o.key->key, o.value.value), o.value.where);
+  for (std::size_t a = 0; a < study.axes.size() && a < parameters.size(); ++a)
+    for (const StudyValue& v : study.axes[a].values)
+      if (v.value == parameters[a].second) places.emplace_back(overrideText(parameters[a].first, v.value), v.where);
+  for (const auto& [text, where] : places) {
+    const std::string from = "--set '" + text + "'", to = describeLocation(where);
+    for (std::size_t at = message.find(from); at != std::string::npos; at = message.find(from, at + to.size()))
+      message.replace(at, from.size(), to);
+  }
+  return message;
+}
+
 StudyCase loadCase(const StudyDefinition& study, const Assignment& parameters) {
   StudyCase c;
   c.id = caseId(parameters);
@@ -56,7 +72,8 @@ StudyCase loadCase(const StudyDefinition& study, const Assignment& parameters) {
   try {
     c.scene = loadScene(sources);
   } catch (const SceneError& error) {
-    throw StudyError(studyLocation(study), "case " + c.id + " (" + describeParameters(parameters) + "): " + error.what());
+    throw StudyError(study.origin + ": case " + c.id + " (" + describeParameters(parameters) +
+                     "): " + withStudyLocations(error.what(), study, parameters));
   }
   c.resolved_toml = printScene(c.scene);
   return c;

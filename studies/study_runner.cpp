@@ -101,8 +101,7 @@ void recordOutcome(const StudyRunOptions& o, const StudyCase& c, const CaseProce
   if (after.state == CaseState::kCompleted || after.state == CaseState::kFailed) return;
   if (result.signal == 0 && (result.exit_code == 130 || result.exit_code == 0)) return;
   const std::string log = lastLineOf(caseLogPath(o.out_dir, c.id));
-  if (!fs::exists(caseRunPath(o.out_dir, c.id)))
-    writeCaseOutcome(o.out_dir, c.id, "case process " + result.describe() + (log.empty() ? "" : ": " + log));
+  writeCaseOutcome(o.out_dir, c.id, "case process " + result.describe() + (log.empty() ? "" : ": " + log));
 }
 
 struct RunTally {
