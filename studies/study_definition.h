@@ -36,7 +36,7 @@ struct StudyDefinition {
   std::string name;                       // `name`, else the file's stem
   std::optional<std::string> scene_file;  // base scene, resolved against the study's folder
   std::optional<StudyValue> preset;       // `preset`
-  std::vector<StudyOverride> overrides;   // [overrides], in file order
+  std::vector<StudyOverride> overrides;   // [overrides], sorted by key (each key once)
   std::vector<StudyAxis> axes;            // [[axis]], in file order
   Combine combine = Combine::kGrid;
 };
