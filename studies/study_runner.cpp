@@ -223,9 +223,9 @@ StudyExit runChecked(const StudyRunOptions& o, Streams io) {
   const LoadedStudy study = loadStudy(o.study_file);
   const std::vector<const StudyCase*> selected = selectCases(o, study);
   const auto found = inspectAll(o.out_dir, selected);
+  prepareOutDir(o);
   if (o.collect) return writeResults(o, study, io);
   if (o.executable.empty()) throw StudyError("internal: no chipdem executable to run the cases with");
-  prepareOutDir(o);
   const RunTally tally = runCases(o, selected, found, io);
   if (!o.only_case.empty()) return reportOneCase(o, *selected.front(), tally, io);
   if (tally.interrupted) {

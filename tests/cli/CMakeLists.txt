@@ -1,6 +1,10 @@
 # Command-line tests: drive the real executable as a user would.
 set(CLI_TEST_ENV "CHIPDEM=$<TARGET_FILE:chipdem>")
-foreach(name bad_input interrupt print_scene)
+set(CLI_TESTS bad_input interrupt print_scene)
+if(CHIPDEM_BUILD_RENDER)
+  list(APPEND CLI_TESTS study)  # `chipdem study` comes with the render module
+endif()
+foreach(name ${CLI_TESTS})
   add_test(NAME cli.${name}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh $<TARGET_FILE:chipdem>
                    ${CMAKE_CURRENT_BINARY_DIR}/${name})
