@@ -125,6 +125,7 @@ std::vector<CaseProcessResult> runCaseProcesses(const std::vector<CaseJob>& jobs
   const auto stopRequested = [&] { return stop && stop->load(); };
   while (next < jobs.size() || !running.empty()) {
     while (!stopRequested() && next < jobs.size() && static_cast<int>(running.size()) < std::max(1, max_parallel)) {
+      if (callbacks.before_start) callbacks.before_start(jobs[next]);
       running.push_back(Running{startJob(jobs[next]), next, Clock::now()});
       if (callbacks.started) callbacks.started(jobs[next]);
       ++next;

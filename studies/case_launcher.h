@@ -27,6 +27,7 @@ struct CaseProcessResult {
 };
 
 struct LaunchCallbacks {
+  std::function<void(const CaseJob&)> before_start;  // e.g. prepare the case folder
   std::function<void(const CaseJob&)> started;
   std::function<void(const CaseProcessResult&)> finished;
   std::function<void()> tick;  // a few times a second while cases run (progress display)

@@ -18,6 +18,7 @@ void StudyProgress::finished(bool failed, double wall_s) {
   failed_ += failed;
   ++finished_here_;
   finished_seconds_ += wall_s;
+  last_finish_ = std::chrono::steady_clock::now();
   last_draw_ = {};
   draw();
 }
@@ -27,7 +28,8 @@ std::string StudyProgress::line() const {
                      " running, " + std::to_string(failed_) + " failed";
   if (finished_here_ > 0 && done_ < total_) {
     const double mean = finished_seconds_ / finished_here_;
-    text += ", ETA " + formatDuration(mean * std::ceil(double(total_ - done_) / parallel_));
+    const double since = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_finish_).count();
+    text += ", ETA " + formatDuration(mean * std::ceil(double(total_ - done_) / parallel_) - since);
   }
   return text;
 }
@@ -42,9 +44,7 @@ void StudyProgress::draw() {
 
 void StudyProgress::finish() {
   if (!terminal_) return;
-  last_draw_ = {};
-  draw();
-  *terminal_ << "\n";
+  *terminal_ << "\n";  // finished() drew the last state
 }
 
 std::string formatDuration(double seconds) {

@@ -22,6 +22,7 @@ class StudyProgress {
   int total_, done_, running_ = 0, failed_ = 0, parallel_, finished_here_ = 0;
   double finished_seconds_ = 0;
   std::chrono::steady_clock::time_point last_draw_{};
+  std::chrono::steady_clock::time_point last_finish_ = std::chrono::steady_clock::now();
 };
 
 // "45s", "3m05s", "1h02m".

@@ -120,12 +120,12 @@ RunTally runCases(const StudyRunOptions& o, const std::vector<const StudyCase*>&
       ++tally.skipped;
       continue;
     }
-    prepareCaseDir(o.out_dir, *c);
     jobs.push_back(jobFor(o, *c, parallel));
     by_id[c->id] = c;
   }
   StudyProgress progress(o.progress ? &io.err : nullptr, static_cast<int>(selected.size()), tally.skipped, parallel);
   LaunchCallbacks callbacks;
+  callbacks.before_start = [&](const CaseJob& job) { prepareCaseDir(o.out_dir, *by_id.at(job.id)); };
   callbacks.started = [&](const CaseJob&) { progress.started(); };
   callbacks.finished = [&](const CaseProcessResult& r) {
     recordOutcome(o, *by_id.at(r.id), r);
