@@ -110,10 +110,14 @@ std::string plotStem(const std::string& key) {
 render::LinePlot forceVersusParameter(const StudySummary& s, std::size_t x, ForceComponent which) {
   render::LinePlot plot(titleFor(s.parameter_keys[x], which), parameterTitle(s.parameter_keys[x]),
                         "force per unit width (N/mm)");
+  double lo = INFINITY, hi = -INFINITY;
   for (const auto& [label, curve] : curvesOf(s, x)) {
+    for (const auto& point : curve.points) lo = std::min(lo, point.first), hi = std::max(hi, point.first);
     if (which != ForceComponent::kThrust) plot.add(seriesOf("F_c", label, curve, false));
     if (which != ForceComponent::kCutting) plot.add(seriesOf("F_t", label, curve, true));
   }
+  // A margin so the error bars of the first and last points are not drawn on the frame.
+  if (hi > lo) plot.setXRange(lo - 0.04 * (hi - lo), hi + 0.04 * (hi - lo));
   return plot;
 }
 

@@ -92,6 +92,16 @@ TEST(StudyPlot, ForceVersusOrientationMatchesBaseline) {
   }
 }
 
+// The comparison is sharp enough to see one point moved by a tenth of the force scale.
+TEST(StudyPlot, ImageDiffDetectsOneChangedPoint) {
+  StudySummary changed = syntheticSummary();
+  changed.rows[5].mean_F_c_N_per_mm += 0.1;
+  const auto a = forceVersusParameter(syntheticSummary(), 0, ForceComponent::kBoth).render(480, 270);
+  const auto b = forceVersusParameter(changed, 0, ForceComponent::kBoth).render(480, 270);
+  EXPECT_EQ(imageError(a, a), 0);
+  EXPECT_GT(imageError(a, b), 0.5);
+}
+
 TEST(StudyPlot, WritesPngAndCsvPerVaryingParameter) {
   const fs::path dir = fs::path(CHIPDEM_STUDY_TEST_OUT) / "plots_synthetic";
   fs::remove_all(dir);
