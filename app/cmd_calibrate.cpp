@@ -51,8 +51,13 @@ int calibrateCommand(const CalibrateArgs& a) {
   const MaterialTargets targets;
   const VirtualTestOptions options;
   if (a.measure_only) {
-    printMeasures(std::cout, measureMaterial(scene, options));
+    const MaterialMeasures m = measureMaterial(scene, options);
+    printMeasures(std::cout, m);
     std::cout << "\n";
+    if (!a.out_dir.empty()) {
+      std::filesystem::create_directories(a.out_dir);
+      writeCurves(a.out_dir, m);
+    }
     return kExitOk;
   }
   if (a.out_dir.empty()) {

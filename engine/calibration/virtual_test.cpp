@@ -82,6 +82,9 @@ double gripReaction(const World& w, const std::vector<std::int32_t>& grip) {
   return -f;                                   // the specimen pulls the grip back
 }
 
+// The test stops once this share of the bonds is broken: failure is then well under way.
+constexpr double kStopBrokenShare = 0.1;
+
 void summarise(StressStrainCurve& c) {
   const auto peak = std::max_element(c.stress_MPa.begin(), c.stress_MPa.end());
   if (peak == c.stress_MPa.end()) return;
@@ -137,9 +140,10 @@ StressStrainCurve runVirtualTest(const SceneSpec& scene, VirtualTestKind kind,
     const double stress = gripReaction(w, s.moving_grip) / s.section * 1e-6;
     c.strain.push_back(strain);
     c.stress_MPa.push_back(stress);
-    // Stop once the specimen has clearly failed: stress below a third of its peak.
-    const double peak = *std::max_element(c.stress_MPa.begin(), c.stress_MPa.end());
-    if (peak > 0 && stress < peak / 3 && strain > 2 * c.strain.front()) break;
+    long broken = 0;
+    for (std::uint8_t b : w.bonds.broken) broken += b;
+    c.broken_share.push_back(double(broken) / std::max<std::size_t>(1, w.bonds.size()));
+    if (c.broken_share.back() > kStopBrokenShare) break;
   }
   summarise(c);
   return c;

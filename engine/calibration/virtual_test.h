@@ -25,8 +25,11 @@ struct StressStrainCurve {
   VirtualTestKind kind;
   std::vector<double> strain;      // engineering strain (shear: engineering shear strain)
   std::vector<double> stress_MPa;  // grip reaction / section
+  std::vector<double> broken_share;  // share of the specimen's bonds broken so far
   double modulus_GPa = 0;          // secant slope up to 30 % of the peak
-  double strength_MPa = 0;         // peak stress
+  // Peak stress until a tenth of the bonds has broken. Caveat: in shear, a broken lattice can
+  // lock (crack-face contacts) and carry more than its first failure stress.
+  double strength_MPa = 0;
   double strain_at_peak = 0;
   long particles = 0;
 };
