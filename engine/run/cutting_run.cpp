@@ -53,8 +53,9 @@ long chipParticles(const World& w, double surface_y) {
 }
 
 // Below this size the OpenMP barriers of the step cost more than the work they share
-// (measured: 2 threads slower than 1 at 1.6k particles on 2 cores, bench/bench_cut.cpp).
-constexpr std::size_t kParallelMinParticles = 20000;
+// (bench/bench_cut.cpp, 2 cores: 387 discs 9.2 -> 8.3 M particle-steps/s with 2 threads,
+// 1,644 discs 9.5 -> 12.1).
+constexpr std::size_t kParallelMinParticles = 1000;
 
 long stepsPer(double interval_s, double dt) {
   return std::max(1L, static_cast<long>(std::llround(interval_s / dt)));
