@@ -62,5 +62,19 @@ TEST(FullCut, RepeatedRunIsBitIdentical) {
   EXPECT_EQ(ra.readForces().F_t_N_per_mm, rb.readForces().F_t_N_per_mm);
 }
 
+TEST(FullCut, OneAndTwoThreadsGiveBitIdenticalResults) {
+  // Every sum is per element or per particle in a fixed order (ARCHITECTURE.md), so the thread
+  // count changes the speed only.
+  SceneSpec one = shortCut(90.0), two = shortCut(90.0);
+  one.numerics.threads = 1;
+  two.numerics.threads = 2;
+  const RunOutcome a = runInto(one, "threads_1");
+  const RunOutcome b = runInto(two, "threads_2");
+  io::RunReader ra(a.h5_path), rb(b.h5_path);
+  ASSERT_EQ(ra.frameCount(), rb.frameCount());
+  EXPECT_EQ(ra.readFrame(ra.frameCount() - 1).position_m, rb.readFrame(rb.frameCount() - 1).position_m);
+  EXPECT_EQ(ra.readForces().F_c_N_per_mm, rb.readForces().F_c_N_per_mm);
+}
+
 }  // namespace
 }  // namespace chipdem
