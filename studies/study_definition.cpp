@@ -12,6 +12,7 @@
 
 #include "engine/scene/key_suggestion.h"
 #include "engine/scene/number_format.h"
+#include "engine/scene/scene_toml_reader.h"
 
 namespace chipdem::studies {
 
@@ -28,15 +29,6 @@ SourceLocation locationOf(const toml::source_region& region, const std::string& 
                         static_cast<int>(region.begin.column)};
 }
 
-std::string describeNode(const toml::node& node) {
-  if (auto* integer = node.as_integer()) return std::to_string(integer->get());
-  if (auto* real = node.as_floating_point()) return formatShortest(real->get());
-  if (auto* text = node.as_string()) return quoteTomlString(text->get());
-  if (auto* flag = node.as_boolean()) return flag->get() ? "true" : "false";
-  if (node.is_table()) return "a table";
-  if (node.is_array()) return "an array";
-  return "a date/time";
-}
 
 std::string listOf(const std::vector<std::string>& names) {
   std::string text;

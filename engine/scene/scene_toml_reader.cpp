@@ -40,16 +40,6 @@ std::vector<std::string> keysOfTable(const std::string& table) {
   return names;
 }
 
-// "12", "\"ten\"", "a table", ...: what the user wrote, for messages.
-std::string describeNode(const toml::node& node) {
-  if (auto* integer = node.as_integer()) return std::to_string(integer->get());
-  if (auto* real = node.as_floating_point()) return formatShortest(real->get());
-  if (auto* text = node.as_string()) return quoteTomlString(text->get());
-  if (auto* flag = node.as_boolean()) return flag->get() ? "true" : "false";
-  if (node.is_table()) return "a table";
-  if (node.is_array()) return "an array";
-  return "a date/time";
-}
 
 std::optional<SceneValue> sceneValueOf(const toml::node& node) {
   if (auto* integer = node.as_integer()) return SceneValue{static_cast<long long>(integer->get())};
@@ -109,6 +99,16 @@ void applyTableAt(const std::string& prefix, const toml::table& table, SceneSpec
 }
 
 }  // namespace
+
+std::string describeNode(const toml::node& node) {
+  if (auto* integer = node.as_integer()) return std::to_string(integer->get());
+  if (auto* real = node.as_floating_point()) return formatShortest(real->get());
+  if (auto* text = node.as_string()) return quoteTomlString(text->get());
+  if (auto* flag = node.as_boolean()) return flag->get() ? "true" : "false";
+  if (node.is_table()) return "a table";
+  if (node.is_array()) return "an array";
+  return "a date/time";
+}
 
 toml::table parseSceneToml(std::string_view text, const std::string& origin) {
   try {

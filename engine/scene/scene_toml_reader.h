@@ -14,6 +14,9 @@ namespace chipdem {
 // Parses `text`; a syntax error becomes a SceneError "origin:line:col: TOML syntax error: ...".
 toml::table parseSceneToml(std::string_view text, const std::string& origin);
 
+// "12", "\"ten\"", "a table", ...: what the user wrote, for messages.
+std::string describeNode(const toml::node& node);
+
 // Stores every key of `table` into `spec` (recording where each came from in `origins`).
 // Throws SceneError on an unknown key or table (with a suggestion), a wrong type, or a value
 // outside its range.
