@@ -1,3 +1,4 @@
+#include <csignal>
 #include "studies/study_runner.h"
 
 #include <filesystem>
@@ -100,6 +101,10 @@ void recordOutcome(const StudyRunOptions& o, const StudyCase& c, const CaseProce
   const CaseInspection after = inspectCase(o.out_dir, c);
   if (after.state == CaseState::kCompleted || after.state == CaseState::kFailed) return;
   if (result.signal == 0 && (result.exit_code == 130 || result.exit_code == 0)) return;
+  // Killed from outside (kill -9, a scheduler's time limit, Ctrl-C): an interruption, rerun on
+  // resume; a crash (SIGSEGV, SIGABRT, ...) is a failure of the case.
+  const int s = result.signal;
+  if (s == SIGKILL || s == SIGTERM || s == SIGINT || s == SIGHUP) return;
   const std::string log = lastLineOf(caseLogPath(o.out_dir, c.id));
   writeCaseOutcome(o.out_dir, c.id, "case process " + result.describe() + (log.empty() ? "" : ": " + log));
 }
