@@ -3,6 +3,10 @@
 add_executable(chipdem_compare_granular compare_lammps.cpp)
 target_link_libraries(chipdem_compare_granular PRIVATE engine OpenMP::OpenMP_CXX)
 
+# Cost per particle-step and memory per particle from 10^4 to 10^6 discs (plain executable).
+add_executable(chipdem_bench_scaling bench_scaling.cpp)
+target_link_libraries(chipdem_bench_scaling PRIVATE engine OpenMP::OpenMP_CXX)
+
 # Benchmarks (Google Benchmark, only when found).
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)

@@ -1,0 +1,61 @@
+// Cost per particle-step and memory per particle of the bonded cutting scene as it grows:
+// the default material and resolution, the workpiece enlarged (cut length and margin below)
+// to reach about N discs. The tool starts at its place before the entry face, so the timed
+// steps are the bonded lattice's (bonds, pair list, gather, integration): what grows with N.
+// Usage: chipdem_bench_scaling N [steps] [threads]   (one size per process: peak RSS is per run)
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "engine/run/cutting_setup.h"
+#include "engine/scene/number_format.h"
+#include "engine/scene/scene_loader.h"
+
+namespace {
+
+double peakResidentBytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss * 1024.0;  // Linux reports KiB
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace chipdem;
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s N [steps] [threads]\n", argv[0]);
+    return 2;
+  }
+  const double target = std::atof(argv[1]);
+  const long steps = argc > 2 ? std::atol(argv[2]) : 400;
+  const int threads = argc > 3 ? std::atoi(argv[3]) : 1;
+  // Default scene: 1,644 discs on 0.40 x 0.17 mm (+ floor). Scale both sides by sqrt(N / 1644).
+  const double scale = std::sqrt(target / 1644.0);
+  SceneSources src;
+  src.overrides = {"cut.cut_length_mm=" + formatShortest(0.3 * scale),
+                   "specimen.margin_ahead_mm=" + formatShortest(0.1 * scale),
+                   "specimen.margin_behind_mm=" + formatShortest(0.05 * scale),
+                   "specimen.margin_below_cut_mm=" + formatShortest(0.17 * scale - 0.05),
+                   "tool.rake_face_length_mm=" + formatShortest(std::max(0.3, 0.17 * scale)),
+                   "numerics.threads=" + std::to_string(threads)};
+  const SceneSpec scene = loadScene(src);
+  CuttingSetup setup = buildCuttingSetup(scene);
+  omp_set_num_threads(threads);
+  Simulation sim(setup.world, setup.params);
+  for (int k = 0; k < 50; ++k) sim.step();  // settle the first contact and list builds
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long k = 0; k < steps; ++k) sim.step();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double n = static_cast<double>(setup.world.particles.size());
+  std::printf("particles %.0f bonds %zu threads %d steps %ld: %.1f ns/particle-step, %.2f M particle-steps/s, "
+              "peak RSS %.0f bytes/particle\n",
+              n, setup.world.bonds.size(), threads, steps, seconds / (n * steps) * 1e9,
+              n * steps / seconds / 1e6, peakResidentBytes() / n);
+  return 0;
+}
