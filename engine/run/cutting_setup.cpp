@@ -109,9 +109,17 @@ CuttingSetup buildCuttingSetup(const SceneSpec& scene) {
   w.tool.contact = contactFrom(ts.normal_modulus_GPa, ts.tangential_stiffness_ratio,
                                ts.damping_ratio, ts.friction_coefficient, g.thickness);
   // Start with the tool's foremost point (below the free surface) start_gap behind x = 0.
+  // Along the outline's straight edges too: a negative rake face leans forward above the edge.
   double lead = -1e300;
-  for (const Vec2& v : w.tool.shape->outline(48))
-    if (v.y() <= g.depth_of_cut) lead = std::max(lead, v.x());
+  const std::vector<Vec2> outline = w.tool.shape->outline(48);
+  for (std::size_t k = 0; k < outline.size(); ++k) {
+    const Vec2& a = outline[k];
+    const Vec2& b = outline[(k + 1) % outline.size()];
+    for (int s = 0; s <= 256; ++s) {
+      const Vec2 v = a + (b - a) * (s / 256.0);
+      if (v.y() <= g.depth_of_cut) lead = std::max(lead, v.x());
+    }
+  }
   g.tool_start_x = -scene.cut.start_gap_um * 1e-6 - lead;
   w.tool.position = Vec2(g.tool_start_x, g.machined_surface_y);
   w.tool.velocity = Vec2(g.cutting_speed, 0);

@@ -71,7 +71,7 @@ TEST_P(Extremes, SoundResult) {
 INSTANTIATE_TEST_SUITE_P(
     Edges, Extremes,
     ::testing::Values(
-        Extreme{"rake_minus30", {"tool.rake_angle_deg=-30"}, "tool overlaps the entry face at t = 0: the start position ignores the forward-leaning rake face"},
+        Extreme{"rake_minus30", {"tool.rake_angle_deg=-30"}, "discs ejected at 90-550 m/s (pinched between stiff tool/crack contacts and released)"},
         Extreme{"rake_plus45", {"tool.rake_angle_deg=45"}, "stops on an overlap above 0.5 radii (contact stiffness against bond stiffness)"},
         Extreme{"clearance_2", {"tool.clearance_angle_deg=2"}, "discs ejected at 90-550 m/s (pinched between stiff tool/crack contacts and released)"},
         Extreme{"clearance_30", {"tool.clearance_angle_deg=30"}, "discs ejected at 90-550 m/s (pinched between stiff tool/crack contacts and released)"},
