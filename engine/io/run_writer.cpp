@@ -219,6 +219,7 @@ void RunWriter::writeSummary(const RunSummary& r) {
   writeAttribute(g, "bonds_broken_interface", r.bonds_broken_interface);
   writeAttribute(g, "bonds_broken_tensile", r.bonds_broken_tensile);
   writeAttribute(g, "bonds_broken_shear", r.bonds_broken_shear);
+  writeAttribute(g, "bonds_broken_compressive", r.bonds_broken_compressive);
   writeAttribute(g, "particles", r.particles);
   writeAttribute(g, "bonds", r.bonds);
   writeAttribute(g, "steps", r.steps);

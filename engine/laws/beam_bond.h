@@ -25,6 +25,7 @@ struct BeamBondResult {
   Vec2 force_on_j;        // i receives -force_on_j
   double torque_i, torque_j;
   double max_normal_stress;  // Pa: axial + bending, tension positive
+  double min_normal_stress;  // Pa: axial - bending (most compressive fibre of the section)
   double shear_stress;       // Pa: peak of the rectangular section, 3V/(2A)
   double energy;             // J, elastic
   double dissipation_power;  // W, >= 0
@@ -71,6 +72,7 @@ inline BeamBondResult evaluateBeamBond(const BeamBondInput& in, const BeamSectio
       std::max(std::abs(moment_i_elastic), std::abs(moment_j_elastic)) * half_width /
       s.secondMoment();
   r.max_normal_stress = axial_elastic / s.area() + bending_stress;
+  r.min_normal_stress = axial_elastic / s.area() - bending_stress;
   const double shear_force = (moment_i_elastic + moment_j_elastic) / L0;
   r.shear_stress = 1.5 * std::abs(shear_force) / s.area();
   r.energy = 0.5 * k_axial * stretch * stretch +
@@ -82,11 +84,14 @@ inline BeamBondResult evaluateBeamBond(const BeamBondInput& in, const BeamSectio
   return r;
 }
 
-// The failure rule: the largest normal stress reaching the tensile strength, or the shear
-// stress reaching the shear strength; tensile is reported first when both are reached.
+// The failure rule: the largest normal stress reaching the tensile strength, the shear stress
+// reaching the shear strength, or the most compressive normal stress reaching the compressive
+// strength (fibres fail in compression by kinking, X_C); checked in that order.
 inline FailureMode beamFailure(const BeamBondResult& r, const BeamSection& s) {
   if (r.max_normal_stress >= s.tensile_strength) return FailureMode::Tensile;
   if (r.shear_stress >= s.shear_strength) return FailureMode::Shear;
+  if (s.compressive_strength > 0 && -r.min_normal_stress >= s.compressive_strength)
+    return FailureMode::Compressive;
   return FailureMode::Intact;
 }
 

@@ -11,7 +11,7 @@ enum class BondType : std::uint8_t { Fibre = 0, Matrix = 1, Interface = 2 };
 inline constexpr int kBondTypeCount = 3;
 const char* bondTypeName(BondType t);  // "fibre", "matrix", "interface"
 
-enum class FailureMode : std::uint8_t { Intact = 0, Tensile = 1, Shear = 2 };
+enum class FailureMode : std::uint8_t { Intact = 0, Tensile = 1, Shear = 2, Compressive = 3 };
 
 // Section and strength of one bond type, SI.
 struct BeamSection {
@@ -20,6 +20,7 @@ struct BeamSection {
   double thickness = 0;          // m (out of plane)
   double tensile_strength = 0;   // Pa
   double shear_strength = 0;     // Pa
+  double compressive_strength = 0;  // Pa
   double area() const { return width * thickness; }
   double secondMoment() const { return thickness * width * width * width / 12.0; }
 };

@@ -42,6 +42,8 @@ void countBroken(const BondArrays& b, RunSummary& s) {
     }
     if (b.failure_mode[k] == static_cast<std::uint8_t>(FailureMode::Tensile)) ++s.bonds_broken_tensile;
     if (b.failure_mode[k] == static_cast<std::uint8_t>(FailureMode::Shear)) ++s.bonds_broken_shear;
+    if (b.failure_mode[k] == static_cast<std::uint8_t>(FailureMode::Compressive))
+      ++s.bonds_broken_compressive;
   }
 }
 

@@ -14,7 +14,8 @@ struct RunSummary {
   double mean_F_t_N_per_mm = 0, std_F_t_N_per_mm = 0;
   long steady_samples = 0;
   long bonds_broken = 0, bonds_broken_fibre = 0, bonds_broken_matrix = 0,
-       bonds_broken_interface = 0, bonds_broken_tensile = 0, bonds_broken_shear = 0;
+       bonds_broken_interface = 0, bonds_broken_tensile = 0, bonds_broken_shear = 0,
+       bonds_broken_compressive = 0;
   long particles = 0, bonds = 0, steps = 0;
   double time_step_s = 0, simulated_time_s = 0, wall_time_s = 0, particle_steps_per_s = 0;
   double energy_balance_error = 0, mass_scaling_factor = 1;

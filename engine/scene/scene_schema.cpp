@@ -60,6 +60,10 @@ void appendBondTypeKeys(std::vector<KeyDescriptor>& k, const std::string& table,
   k.push_back(numberKey(prefix + "shear_strength_MPa",
                         [](SceneSpec& s) -> double& { return (s.bonds.*Type).shear_strength_MPa; },
                         between(excl(0), incl(100000)), what + ": maximum shear stress before failure, MPa"));
+  k.push_back(numberKey(prefix + "compressive_strength_MPa",
+                        [](SceneSpec& s) -> double& { return (s.bonds.*Type).compressive_strength_MPa; },
+                        between(excl(0), incl(100000)),
+                        what + ": maximum compressive normal stress (axial + bending) before failure, MPa"));
 }
 
 std::vector<KeyDescriptor> buildSchema() {

@@ -11,6 +11,7 @@ struct BondTypeSpec {
   double beam_width_ratio = 1;     // beam width b = ratio * disc diameter
   double tensile_strength_MPa = 0; // max normal stress (axial + bending) before failure
   double shear_strength_MPa = 0;   // max shear stress before failure
+  double compressive_strength_MPa = 0;  // max compressive normal stress (axial + bending)
 };
 
 struct SpecimenSpec {
@@ -29,9 +30,9 @@ struct BondsSpec {
   std::string law = "beam";
   double damping_ratio = 0.1;  // dashpot on the bond's relative velocity, ratio of critical
   // Defaults for UD T300/epoxy, as in share/scenes/default.toml (to be calibrated).
-  BondTypeSpec fibre{230, 1, 3100, 1500};    // along a fibre row
-  BondTypeSpec matrix{4.0, 1, 90, 80};       // matrix-matrix
-  BondTypeSpec interface{6.0, 1, 60, 70};    // fibre-matrix and across two neighbouring fibre rows
+  BondTypeSpec fibre{230, 1, 3100, 1500, 2450};  // along a fibre row (X_C 1,470 MPa / V_f 0.6)
+  BondTypeSpec matrix{4.0, 1, 90, 80, 250};      // matrix-matrix
+  BondTypeSpec interface{6.0, 1, 60, 70, 200};   // fibre-matrix and across two fibre rows
 };
 
 struct ContactsSpec {

@@ -20,6 +20,7 @@ BeamSection fibreSection() {
   s.thickness = kD;
   s.tensile_strength = 3.1e9;
   s.shear_strength = 1.5e9;
+  s.compressive_strength = 2.45e9;
   return s;
 }
 
@@ -147,6 +148,18 @@ TEST(BondFailure, TransverseSlidingBreaksAtTheShearStrength) {
   EXPECT_GE(t, expected - 1e-3 * p.params.time_step);
   EXPECT_LE(t, expected + p.params.time_step * 1.001);
   EXPECT_EQ(p.world.bonds.failure_mode[0], static_cast<std::uint8_t>(FailureMode::Shear));
+}
+
+TEST(BondFailure, CompressionBreaksAtTheCompressiveStrength) {
+  const BeamSection s = fibreSection();
+  const double v = 1.0;
+  PrescribedPair p = prescribed(s, Vec2(-v, 0));
+  const double expected = s.compressive_strength / s.youngs_modulus * kD / v;  // -sigma = E |dL| / L0
+  const double t = breakTime(p, 2000000);
+  ASSERT_FALSE(std::isnan(t));
+  EXPECT_GE(t, expected - 1e-3 * p.params.time_step);
+  EXPECT_LE(t, expected + p.params.time_step * 1.001);
+  EXPECT_EQ(p.world.bonds.failure_mode[0], static_cast<std::uint8_t>(FailureMode::Compressive));
 }
 
 TEST(BondFailure, StressJustBelowStrengthHolds) {

@@ -88,7 +88,7 @@ INSTANTIATE_TEST_SUITE_P(
         Extreme{"speed_100", {"cut.cutting_speed_m_per_s=100"}},
         Extreme{"speed_0_1_mass_1e4", {"cut.cutting_speed_m_per_s=0.1", "numerics.mass_scaling_factor=1e4"}, "stops on an overlap above 0.5 radii (contact stiffness against bond stiffness)"},
         Extreme{"stiffness_ratio_1000", {"bonds.interface.youngs_modulus_GPa=0.23", "bonds.matrix.youngs_modulus_GPa=0.23"}, "stops on an overlap above 0.5 radii (contact stiffness against bond stiffness)"},
-        Extreme{"safety_just_below", {"numerics.time_step_safety_factor=0.95"}}),
+        Extreme{"safety_just_below", {"numerics.time_step_safety_factor=0.95"}, "discs ejected at 90-550 m/s (pinched between stiff tool/crack contacts and released)"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Extremes, TimeStepAboveTheStabilityLimitIsDetected) {
