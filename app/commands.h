@@ -15,6 +15,7 @@ CommandAction registerCalibrateCommand(CLI::App& app);
 CommandAction registerRenderCommand(CLI::App& app);
 CommandAction registerPlotCommand(CLI::App& app);
 CommandAction registerStudyCommand(CLI::App& app);
+CommandAction registerCompareCommand(CLI::App& app);
 #endif
 
 }  // namespace chipdem::app

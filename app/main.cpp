@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   actions["render"] = registerRenderCommand(app);
   actions["plot"] = registerPlotCommand(app);
   actions["study"] = registerStudyCommand(app);
+  actions["compare"] = registerCompareCommand(app);
 #endif
 
   try {
