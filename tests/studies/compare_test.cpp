@@ -1,6 +1,6 @@
 // `chipdem compare` (issue 8): a run against itself, against another fibre orientation, a study
 // against itself and with one case changed, bad input (missing file, run vs study, frame times).
-// One tiny two-case study (preview lattice, 0.05 mm cut, theta 0 and 90) is simulated once; its
+// One tiny two-case study (preview lattice, 0.05 mm cut, theta 45 and 135, the same disc count) is simulated once; its
 // case runs serve as the runs.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -34,7 +34,7 @@ class Compare : public ::testing::Test {
     fs::create_directories(kRoot);
     const fs::path study = kRoot / "tiny.toml";
     std::ofstream(study) << "name = \"tiny\"\npreset = \"preview\"\n[overrides]\n\"cut.cut_length_mm\" = 0.05\n"
-                            "[[axis]]\nkey = \"specimen.fibre_orientation_deg\"\nvalues = [0, 90]\n";
+                            "[[axis]]\nkey = \"specimen.fibre_orientation_deg\"\nvalues = [45, 135]\n";
     std::ostringstream err;
     StudyRunOptions o;
     o.study_file = study.string();
@@ -78,8 +78,8 @@ class Compare : public ::testing::Test {
 TEST_F(Compare, RunWithItselfPassesWithZeroDifference) {
   const CompareOptions o = options("self");
   std::ostringstream out, err;
-  ASSERT_EQ(compareCommand(caseRun("theta000"), caseRun("theta000"), o, out, err), 0) << out.str() << err.str();
-  const CompareReport r = compare(caseRun("theta000"), caseRun("theta000"), o);
+  ASSERT_EQ(compareCommand(caseRun("theta045"), caseRun("theta045"), o, out, err), 0) << out.str() << err.str();
+  const CompareReport r = compare(caseRun("theta045"), caseRun("theta045"), o);
   ASSERT_EQ(r.runs.size(), 1u);
   EXPECT_TRUE(r.pass());
   EXPECT_GT(r.runs[0].frames.size(), 2u);
@@ -96,8 +96,8 @@ TEST_F(Compare, OtherFibreOrientationFailsAndNamesFramesAndForces) {
   const CompareOptions o = options("orientation");
   std::ostringstream out, err;
   // Run folders (holding run.h5) work as well as the files.
-  const std::string a = fs::path(caseRun("theta000")).parent_path().string();
-  const std::string b = fs::path(caseRun("theta090")).parent_path().string();
+  const std::string a = fs::path(caseRun("theta045")).parent_path().string();
+  const std::string b = fs::path(caseRun("theta135")).parent_path().string();
   ASSERT_EQ(compareCommand(a, b, o, out, err), 1) << out.str() << err.str();
   const std::string md = readText(fs::path(o.out_dir) / "report.md");
   EXPECT_NE(md.find("FAIL"), std::string::npos);
@@ -130,65 +130,76 @@ TEST_F(Compare, StudyWithOneCaseChangedReportsExactlyThatCase) {
   CompareOptions o = options("study_changed");
   o.movie = false;
   const std::string changed = copyStudy("study_changed_in");
-  fs::copy_file(caseRun("theta090"), fs::path(changed) / "cases" / "theta000" / "run.h5",
+  fs::copy_file(caseRun("theta135"), fs::path(changed) / "cases" / "theta045" / "run.h5",
                 fs::copy_options::overwrite_existing);
   std::ostringstream out, err;
   EXPECT_EQ(compareCommand(refStudy(), changed, o, out, err), 1) << out.str() << err.str();
   const CompareReport r = compare(refStudy(), changed, o);
   ASSERT_EQ(r.runs.size(), 2u);
-  for (const auto& c : r.runs) EXPECT_EQ(c.pass(), c.id != "theta000") << c.id;
-  EXPECT_NE(out.str().find("theta000: FAIL"), std::string::npos) << out.str();
-  EXPECT_NE(out.str().find("theta090: pass"), std::string::npos) << out.str();
-  EXPECT_TRUE(fs::exists(fs::path(o.out_dir) / "diff" / "theta000"));
-  EXPECT_FALSE(fs::exists(fs::path(o.out_dir) / "diff" / "theta090"));
+  for (const auto& c : r.runs) EXPECT_EQ(c.pass(), c.id != "theta045") << c.id;
+  EXPECT_NE(out.str().find("theta045: FAIL"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("theta135: pass"), std::string::npos) << out.str();
+  EXPECT_TRUE(fs::exists(fs::path(o.out_dir) / "diff" / "theta045"));
+  EXPECT_FALSE(fs::exists(fs::path(o.out_dir) / "diff" / "theta135"));
 }
 
 TEST_F(Compare, StudyCaseOnOneSideIsReported) {
   CompareOptions o = options("study_missing_case");
   o.movie = false;
   const std::string fewer = copyStudy("study_fewer");
-  {  // NEW's summary without the theta090 row
+  {  // NEW's summary without the theta135 row
     std::istringstream in(readText(fs::path(fewer) / "summary.csv"));
     std::ofstream csv(fs::path(fewer) / "summary.csv");
     for (std::string line; std::getline(in, line);)
-      if (line.rfind("theta090", 0) != 0) csv << line << '\n';
+      if (line.rfind("theta135", 0) != 0) csv << line << '\n';
   }
   std::ostringstream out, err;
   EXPECT_EQ(compareCommand(refStudy(), fewer, o, out, err), 1) << out.str() << err.str();
-  EXPECT_NE(out.str().find("theta090: only in REF"), std::string::npos) << out.str();
-  EXPECT_NE(readText(fs::path(o.out_dir) / "report.md").find("`theta090` is only in REF"), std::string::npos);
+  EXPECT_NE(out.str().find("theta135: only in REF"), std::string::npos) << out.str();
+  EXPECT_NE(readText(fs::path(o.out_dir) / "report.md").find("`theta135` is only in REF"), std::string::npos);
 }
 
 TEST_F(Compare, BadInputExitsTwoWithAMessage) {
   std::string output;
   const std::string out = " --out " + (kRoot / "bad").string() + " --size 320x180 -q";
-  EXPECT_EQ(chipdem("compare " + caseRun("theta000") + " " + (kRoot / "nope.h5").string() + out, output), 2);
+  EXPECT_EQ(chipdem("compare " + caseRun("theta045") + " " + (kRoot / "nope.h5").string() + out, output), 2);
   EXPECT_NE(output.find("NEW: no such file or folder"), std::string::npos) << output;
 
-  EXPECT_EQ(chipdem("compare " + caseRun("theta000") + " " + refStudy() + out, output), 2);
+  EXPECT_EQ(chipdem("compare " + caseRun("theta045") + " " + refStudy() + out, output), 2);
   EXPECT_NE(output.find("cannot compare a run with a study"), std::string::npos) << output;
 
   // The same scene with frames twice as often: the frame times cannot be matched.
   const std::string denser = (kRoot / "denser").string();
-  ASSERT_EQ(chipdem("run " + (kRoot / "ref" / "cases" / "theta000" / "scene.toml").string() + " --out " + denser +
+  ASSERT_EQ(chipdem("run " + (kRoot / "ref" / "cases" / "theta045" / "scene.toml").string() + " --out " + denser +
                         " --set output.frame_interval_us=0.25 --quiet",
                     output),
             0)
       << output;
-  EXPECT_EQ(chipdem("compare " + caseRun("theta000") + " " + denser + out, output), 2);
+  EXPECT_EQ(chipdem("compare " + caseRun("theta045") + " " + denser + out, output), 2);
   EXPECT_NE(output.find("frame times do not match"), std::string::npos) << output;
+
+  // Another fibre angle with another disc count: the scenes cannot be matched.
+  const std::string other = (kRoot / "theta090").string();
+  ASSERT_EQ(chipdem("run " + (kRoot / "ref" / "cases" / "theta045" / "scene.toml").string() + " --out " + other +
+                        " --set specimen.fibre_orientation_deg=90 --quiet",
+                    output),
+            0)
+      << output;
+  EXPECT_EQ(chipdem("compare " + caseRun("theta045") + " " + other + out, output), 2);
+  EXPECT_NE(output.find("scene geometry does not match"), std::string::npos) << output;
+  EXPECT_NE(output.find("discs"), std::string::npos) << output;
 }
 
 TEST_F(Compare, CommandLineExitCodes) {
   std::string output;
   const std::string out = " --out " + (kRoot / "cli").string() + " --size 320x180 -q --no-movie";
-  EXPECT_EQ(chipdem("compare " + caseRun("theta090") + " " + caseRun("theta090") + out, output), 0) << output;
+  EXPECT_EQ(chipdem("compare " + caseRun("theta135") + " " + caseRun("theta135") + out, output), 0) << output;
   EXPECT_NE(output.find("PASS"), std::string::npos) << output;
-  EXPECT_EQ(chipdem("compare " + caseRun("theta000") + " " + caseRun("theta090") + out + " --threshold 1e9 --force-rtol 1e9",
+  EXPECT_EQ(chipdem("compare " + caseRun("theta045") + " " + caseRun("theta135") + out + " --threshold 1e9 --force-rtol 1e9",
                     output),
             0)
       << output;
-  EXPECT_EQ(chipdem("compare " + caseRun("theta000") + " " + caseRun("theta090") + out, output), 1) << output;
+  EXPECT_EQ(chipdem("compare " + caseRun("theta045") + " " + caseRun("theta135") + out, output), 1) << output;
 }
 
 }  // namespace
