@@ -4,6 +4,7 @@
 // case runs serve as the runs.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -18,7 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kRoot = fs::path(CHIPDEM_STUDY_TEST_OUT) / "compare";
+// One folder per test process: ctest runs each test in its own process, possibly in parallel.
+const fs::path kRoot = fs::path(CHIPDEM_STUDY_TEST_OUT) / ("compare_" + std::to_string(::getpid()));
 
 std::string readText(const fs::path& p) {
   std::ifstream f(p);
@@ -43,6 +45,10 @@ class Compare : public ::testing::Test {
     o.executable = CHIPDEM_EXECUTABLE;
     o.err = &err;
     ASSERT_EQ(runStudy(o), StudyExit::kOk) << err.str();
+  }
+
+  static void TearDownTestSuite() {
+    if (!::testing::UnitTest::GetInstance()->Failed()) fs::remove_all(kRoot);
   }
 
   static std::string refStudy() { return (kRoot / "ref").string(); }
