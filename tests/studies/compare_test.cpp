@@ -184,6 +184,17 @@ TEST_F(Compare, BadInputExitsTwoWithAMessage) {
   EXPECT_EQ(chipdem("compare " + caseRun("theta045") + " " + denser + out, output), 2);
   EXPECT_NE(output.find("frame times do not match"), std::string::npos) << output;
 
+  // As many frames, at other times (1.1 us apart instead of 1 us, the last one at the end of the cut).
+  const std::string shifted = (kRoot / "shifted").string();
+  ASSERT_EQ(chipdem("run " + (kRoot / "ref" / "cases" / "theta045" / "scene.toml").string() + " --out " + shifted +
+                        " --set output.frame_interval_us=1.1 --quiet",
+                    output),
+            0)
+      << output;
+  const int code = chipdem("compare " + caseRun("theta045") + " " + shifted + out, output);
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(output.find("frame times do not match: frame 1 is at t = "), std::string::npos) << output;
+
   // Another fibre angle with another disc count: the scenes cannot be matched.
   const std::string other = (kRoot / "theta090").string();
   ASSERT_EQ(chipdem("run " + (kRoot / "ref" / "cases" / "theta045" / "scene.toml").string() + " --out " + other +
