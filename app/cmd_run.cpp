@@ -9,6 +9,7 @@
 #include "app/exit_codes.h"
 #include <omp.h>
 #include "app/signal_flag.h"
+#include "engine/io/checkpoint.h"
 #include "engine/io/hdf5_handles.h"
 #include "engine/laws/registry.h"
 #include "engine/run/cutting_run.h"
@@ -23,7 +24,7 @@ namespace chipdem::app {
 namespace {
 
 struct RunArgs {
-  std::string scene_file, out_dir, preset;
+  std::string scene_file, out_dir, preset, resume_dir;
   std::vector<std::string> sets;
   bool print_scene = false, list_models = false, render = false, quiet = false;
   int threads = 0;
@@ -99,9 +100,35 @@ int runCommand(const RunArgs& a) {
     std::cout << describeLawRegistry();
     return kExitOk;
   }
+  const bool resume = !a.resume_dir.empty();
+  std::string out_dir = a.out_dir, scene_source;
+  SceneSources sources = sourcesFrom(a);
+  if (resume) {
+    if (!a.scene_file.empty() || !a.sets.empty() || !a.preset.empty() || a.print_scene) {
+      std::cerr << "chipdem run: --resume takes the scene from the checkpoint; drop SCENE, --set, "
+                   "--preset and --print-scene\n";
+      return kExitBadInput;
+    }
+    if (!out_dir.empty() && std::filesystem::path(out_dir) != std::filesystem::path(a.resume_dir)) {
+      std::cerr << "chipdem run: --resume " << a.resume_dir << " writes into that folder; drop --out\n";
+      return kExitBadInput;
+    }
+    out_dir = a.resume_dir;
+    const std::string path = (std::filesystem::path(out_dir) / "checkpoint.h5").string();
+    try {
+      const CheckpointHeader h = readCheckpointHeader(path);
+      sources = SceneSources{};
+      sources.scene_file = path + " (stored scene)";
+      sources.scene_text = h.resolved_toml;
+      scene_source = h.scene_source;
+    } catch (const CheckpointError& e) {
+      std::cerr << "chipdem run: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+  }
   SceneSpec scene;
   try {
-    scene = loadScene(sourcesFrom(a));
+    scene = loadScene(sources);
   } catch (const SceneError& e) {
     std::cerr << "chipdem run: " << e.what() << "\n";
     return kExitBadInput;
@@ -111,16 +138,18 @@ int runCommand(const RunArgs& a) {
     std::cout << resolved;
     return kExitOk;
   }
-  if (a.out_dir.empty()) {
+  if (out_dir.empty()) {
     std::cerr << "chipdem run: --out DIR is required (the folder for run.h5)\n";
     return kExitBadInput;
   }
-  if (int rc = prepareOutDir(a.out_dir); rc != kExitOk) return rc;
+  if (int rc = prepareOutDir(out_dir); rc != kExitOk) return rc;
   if (a.threads > 0) scene.numerics.threads = a.threads;
 
   RunOptions opt;
-  opt.out_dir = a.out_dir;
-  opt.scene_source = a.scene_file.empty() ? "<embedded default>" : a.scene_file;
+  opt.out_dir = out_dir;
+  opt.scene_source = resume ? scene_source
+                            : a.scene_file.empty() ? "<embedded default>" : a.scene_file;
+  opt.resume = resume;
   opt.resolved_scene_toml = resolved;
   opt.show_progress = !a.quiet && isatty(STDERR_FILENO);
   opt.stop_requested = &installStopSignals();
@@ -128,6 +157,9 @@ int runCommand(const RunArgs& a) {
   RunOutcome outcome;
   try {
     outcome = runCut(scene, opt);
+  } catch (const CheckpointError& e) {
+    std::cerr << "chipdem run: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const h5::IoError& e) {
     std::cerr << "chipdem run: " << e.what() << "\n";
     return kExitIoError;
@@ -140,7 +172,7 @@ int runCommand(const RunArgs& a) {
     std::cerr << "chipdem run: " << outcome.summary.message << "\n";
 #ifdef CHIPDEM_HAVE_RENDER
   if (a.render && outcome.summary.frames > 0) {
-    if (int rc = renderAfterRun(outcome.h5_path, a.out_dir, a.quiet); rc != 0) return rc;
+    if (int rc = renderAfterRun(outcome.h5_path, out_dir, a.quiet); rc != 0) return rc;
   }
 #endif
   return exitCodeFor(outcome.summary.status);
@@ -154,6 +186,8 @@ CommandAction registerRunCommand(CLI::App& app) {
   run->add_option("scene", args->scene_file, "Scene file (TOML); the embedded default when omitted")
       ->check(CLI::ExistingFile);
   run->add_option("--out,-o", args->out_dir, "Output folder");
+  run->add_option("--resume", args->resume_dir,
+                  "Continue the run in DIR from DIR/checkpoint.h5 (written periodically and on Ctrl-C)");
   run->add_option("--set", args->sets, "Override a scene key: key=value (repeatable)");
   run->add_option("--preset", args->preset, "Resolution and numerics: preview | default | fine");
   run->add_option("--threads", args->threads, "OpenMP threads (0: all cores)")->check(CLI::NonNegativeNumber);

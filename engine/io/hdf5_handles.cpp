@@ -1,6 +1,8 @@
 #include "engine/io/hdf5_handles.h"
 
 #include <cstdint>
+#include <cstring>
+#include <functional>
 
 namespace chipdem::h5 {
 namespace {
@@ -117,5 +119,113 @@ void appendDoubles(hid_t parent, const std::string& name, const std::vector<doub
   check(H5Dwrite(d, H5T_NATIVE_DOUBLE, mem_space, file_space, H5P_DEFAULT, values.data()),
         "append to", name);
 }
+
+void setLength(hid_t parent, const std::string& name, std::size_t length) {
+  Handle d(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "open dataset " + name), H5Dclose);
+  const hsize_t size[1] = {length};
+  check(H5Dset_extent(d, size), "set the length of", name);
+}
+
+hsize_t datasetLength(hid_t parent, const std::string& name) {
+  Handle d(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "open dataset " + name), H5Dclose);
+  Handle space(check(H5Dget_space(d), "get dataspace of " + name), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  if (rank < 0) throw IoError("HDF5: cannot read the shape of " + name);
+  if (rank == 0) return 1;
+  std::vector<hsize_t> dims(rank);
+  H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  hsize_t n = 1;
+  for (hsize_t d : dims) n *= d;
+  return n;
+}
+
+bool exists(hid_t loc, const std::string& name) {
+  std::size_t pos = 0;
+  while (true) {
+    const std::size_t next = name.find('/', pos);
+    const std::string prefix = name.substr(0, next);
+    if (!prefix.empty() && H5Lexists(loc, prefix.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (next == std::string::npos) return true;
+    pos = next + 1;
+  }
+}
+
+namespace {
+Handle openAttribute(hid_t obj, const std::string& name) {
+  return Handle(check(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);
+}
+}  // namespace
+
+double readDoubleAttribute(hid_t obj, const std::string& name) {
+  Handle a = openAttribute(obj, name);
+  double v = 0;
+  check(H5Aread(a, H5T_NATIVE_DOUBLE, &v), "read attribute", name);
+  return v;
+}
+
+long readLongAttribute(hid_t obj, const std::string& name) {
+  Handle a = openAttribute(obj, name);
+  std::int64_t v = 0;
+  check(H5Aread(a, H5T_NATIVE_INT64, &v), "read attribute", name);
+  return static_cast<long>(v);
+}
+
+std::vector<double> readDoubleArrayAttribute(hid_t obj, const std::string& name) {
+  Handle a = openAttribute(obj, name);
+  Handle space(check(H5Aget_space(a), "get dataspace of " + name), H5Sclose);
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  if (n < 0) throw IoError("HDF5: cannot read the size of attribute " + name);
+  std::vector<double> v(static_cast<std::size_t>(n));
+  if (n > 0) check(H5Aread(a, H5T_NATIVE_DOUBLE, v.data()), "read attribute", name);
+  return v;
+}
+
+namespace {
+std::string readFixedString(hid_t type_id, const std::string& name,
+                            const std::function<herr_t(hid_t, void*)>& read) {
+  if (H5Tget_class(type_id) != H5T_STRING || H5Tis_variable_str(type_id) > 0)
+    throw IoError("HDF5: " + name + " is not a fixed-length string");
+  const std::size_t size = H5Tget_size(type_id);
+  if (size == 0) throw IoError("HDF5: " + name + " has no size");
+  std::string buffer(size, '\0');
+  Handle mem(check(H5Tcopy(H5T_C_S1), "copy string type"), H5Tclose);
+  H5Tset_size(mem, size);
+  H5Tset_strpad(mem, H5T_STR_NULLTERM);
+  H5Tset_cset(mem, H5Tget_cset(type_id));
+  check(read(mem, buffer.data()), "read", name);
+  buffer.resize(std::strlen(buffer.c_str()));
+  return buffer;
+}
+}  // namespace
+
+std::string readStringAttribute(hid_t obj, const std::string& name) {
+  Handle a = openAttribute(obj, name);
+  Handle t(check(H5Aget_type(a), "get the type of " + name), H5Tclose);
+  return readFixedString(t, name, [&](hid_t mem, void* buf) { return H5Aread(a, mem, buf); });
+}
+
+std::string readString(hid_t parent, const std::string& name) {
+  Handle d(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "open dataset " + name), H5Dclose);
+  Handle t(check(H5Dget_type(d), "get the type of " + name), H5Tclose);
+  return readFixedString(t, name, [&](hid_t mem, void* buf) {
+    return H5Dread(d, mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);
+  });
+}
+
+template <class T>
+std::vector<T> readDataset(hid_t parent, const std::string& name) {
+  Handle d(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "open dataset " + name), H5Dclose);
+  Handle space(check(H5Dget_space(d), "get dataspace of " + name), H5Sclose);
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  if (n < 0) throw IoError("HDF5: cannot read the size of " + name);
+  std::vector<T> v(static_cast<std::size_t>(n));
+  if (n > 0)
+    check(H5Dread(d, nativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "read", name);
+  return v;
+}
+template std::vector<double> readDataset<double>(hid_t, const std::string&);
+template std::vector<float> readDataset<float>(hid_t, const std::string&);
+template std::vector<std::int32_t> readDataset<std::int32_t>(hid_t, const std::string&);
+template std::vector<std::uint8_t> readDataset<std::uint8_t>(hid_t, const std::string&);
 
 }  // namespace chipdem::h5

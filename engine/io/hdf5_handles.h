@@ -54,5 +54,18 @@ void writeDataset(hid_t parent, const std::string& name, const std::vector<T>& d
 // 1-D extendible f64 dataset, chunked; appendDoubles grows it.
 void createExtendible(hid_t parent, const std::string& name);
 void appendDoubles(hid_t parent, const std::string& name, const std::vector<double>& values);
+// Sets the length of a 1-D extendible dataset (shrinks it on resume).
+void setLength(hid_t parent, const std::string& name, std::size_t length);
+hsize_t datasetLength(hid_t parent, const std::string& name);
+
+// Reading (throw IoError naming the object).
+bool exists(hid_t loc, const std::string& name);
+double readDoubleAttribute(hid_t obj, const std::string& name);
+long readLongAttribute(hid_t obj, const std::string& name);
+std::string readStringAttribute(hid_t obj, const std::string& name);
+std::vector<double> readDoubleArrayAttribute(hid_t obj, const std::string& name);
+std::string readString(hid_t parent, const std::string& name);
+template <class T>
+std::vector<T> readDataset(hid_t parent, const std::string& name);
 
 }  // namespace chipdem::h5

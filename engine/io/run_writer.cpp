@@ -34,6 +34,53 @@ RunWriter::RunWriter(const std::string& path) : path_(path) {
   file_ = Handle(id, H5Fclose);
 }
 
+RunWriter::RunWriter(const std::string& path, const Resume& r) : path_(path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (id < 0) throw h5::IoError("cannot open " + path + " for appending (missing, damaged or not writable)");
+  file_ = Handle(id, H5Fclose);
+  per_mm_ = 1e-3 / r.thickness_m;
+  for (const char* group : {"summary", "bonds", "tool/contour"})
+    if (h5::exists(file_, group)) h5::check(H5Ldelete(file_, group, H5P_DEFAULT), "delete", group);
+  auto truncate = [&](const std::string& group, const char* name) {
+    Handle g(h5::check(H5Gopen2(file_, group.c_str(), H5P_DEFAULT), "open group " + group), H5Gclose);
+    const hsize_t have = h5::datasetLength(g, name);
+    if (have < static_cast<hsize_t>(r.samples))
+      throw h5::IoError(path + ": /" + group + "/" + name + " holds " + std::to_string(have) +
+                        " samples, the checkpoint " + std::to_string(r.samples));
+    h5::setLength(g, name, static_cast<std::size_t>(r.samples));
+  };
+  for (const char* name : kSampleSeries) truncate("forces", name);
+  for (const char* name : kEnergySeries) truncate("energy", name);
+  for (const char* name : {"time_s", "position_x_m", "position_y_m"}) truncate("tool", name);
+  for (long k = r.frames;; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frames/%06ld", k);
+    if (!h5::exists(file_, name)) break;
+    h5::check(H5Ldelete(file_, name, H5P_DEFAULT), "delete", name);
+  }
+  for (long k = 0; k < r.frames; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frames/%06ld", k);
+    if (!h5::exists(file_, name))
+      throw h5::IoError(path + ": frame " + std::to_string(k) + " written before the checkpoint is missing");
+  }
+  frames_ = r.frames;
+  samples_ = r.samples;
+  frame_times_ = r.frame_times;
+  {
+    Handle frames(h5::check(H5Gopen2(file_, "frames", H5P_DEFAULT), "open group frames"), H5Gclose);
+    H5Adelete(frames, "count");
+    writeAttribute(frames, "count", frames_);
+  }
+  flush();
+}
+
+std::string RunWriter::storedScene() const {
+  Handle s(h5::check(H5Gopen2(file_, "scene", H5P_DEFAULT), "open group scene"), H5Gclose);
+  return h5::readString(s, "resolved_toml");
+}
+
 void RunWriter::writeStatic(const SceneRecord& scene, const CuttingSetup& setup,
                             const SceneSpec& spec) {
   const CuttingGeometry& g = setup.geometry;
@@ -97,7 +144,10 @@ void RunWriter::writeStatic(const SceneRecord& scene, const CuttingSetup& setup,
   flush();
 }
 
-void RunWriter::addSample(const SampleRecord& s) { pending_.push_back(s); }
+void RunWriter::addSample(const SampleRecord& s) {
+  pending_.push_back(s);
+  ++samples_;
+}
 
 void RunWriter::flushSamples() {
   if (pending_.empty()) return;

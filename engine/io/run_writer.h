@@ -25,6 +25,17 @@ class RunWriter {
  public:
   // Creates (or truncates) `path`; throws h5::IoError naming the path.
   explicit RunWriter(const std::string& path);
+  // Reopens an existing run.h5 to continue from a checkpoint: drops the frames from index
+  // `frames` on and the samples from index `samples` on (written after the checkpoint), and the
+  // end-of-run groups /bonds, /tool/contour and /summary. Throws h5::IoError naming the path.
+  struct Resume {
+    long frames = 0, samples = 0;
+    std::vector<double> frame_times;
+    double thickness_m = 1;
+  };
+  RunWriter(const std::string& path, const Resume& resume);
+  // /scene/resolved_toml of the file.
+  std::string storedScene() const;
   void writeStatic(const SceneRecord& scene, const CuttingSetup& setup, const SceneSpec& spec);
   void addSample(const SampleRecord& s);
   void writeFrame(const World& world, double time_s, long step, double cut_length_m,
@@ -34,6 +45,7 @@ class RunWriter {
   void writeSummary(const RunSummary& summary);
   void flush();
   long frames() const { return frames_; }
+  long samples() const { return samples_; }
   const std::vector<double>& frameTimes() const { return frame_times_; }
   const std::string& path() const { return path_; }
 
@@ -41,7 +53,7 @@ class RunWriter {
   void flushSamples();
   std::string path_;
   h5::Handle file_;
-  long frames_ = 0;
+  long frames_ = 0, samples_ = 0;
   double per_mm_ = 1;  // converts per-thickness quantities to per-mm-of-width
   std::vector<double> frame_times_;
   std::vector<SampleRecord> pending_;

@@ -5,8 +5,10 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
+#include "engine/io/checkpoint.h"
 #include "engine/io/run_writer.h"
 #include "engine/probes/steady_state.h"
 #include "engine/run/cutting_setup.h"
@@ -88,20 +90,103 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
     info(s.str());
   }
 
-  RunWriter writer(out.h5_path);
-  writer.writeStatic({opt.resolved_scene_toml, opt.scene_source, scene.preset}, setup, scene);
+  const std::string checkpoint_path = (fs::path(opt.out_dir) / "checkpoint.h5").string();
+  CheckpointHeader header;
+  header.program_version = CHIPDEM_VERSION;
+  header.scene_hash = hex64(fnv1a(opt.resolved_scene_toml));
+  header.resolved_toml = opt.resolved_scene_toml;
+  header.scene_source = opt.scene_source;
+  header.preset = scene.preset;
+  RunLoopState loop;
+  SimulationState sim_state;
+  std::unique_ptr<RunWriter> writer_ptr;
+  if (opt.resume) {
+    const CheckpointHeader stored = readCheckpointHeader(checkpoint_path);
+    if (stored.scene_hash != header.scene_hash)
+      throw CheckpointError("checkpoint " + checkpoint_path +
+                            " was written for another scene than the one being resumed");
+    header.scene_source = stored.scene_source;
+  }
 
   const auto wall_start = std::chrono::steady_clock::now();
   Simulation sim(w, setup.params);
+  if (opt.resume) {
+    try {
+      readCheckpointState(checkpoint_path, w, sim_state, loop);
+      sim.restoreState(sim_state);
+    } catch (const std::invalid_argument& e) {
+      throw CheckpointError("checkpoint " + checkpoint_path + ": " + e.what());
+    }
+    RunWriter::Resume r;
+    r.frames = loop.frames;
+    r.samples = loop.samples;
+    r.frame_times = loop.frame_times;
+    r.thickness_m = g.thickness;
+    writer_ptr = std::make_unique<RunWriter>(out.h5_path, r);
+    if (writer_ptr->storedScene() != opt.resolved_scene_toml)
+      throw CheckpointError("checkpoint " + checkpoint_path + " belongs to another scene than " +
+                            out.h5_path + " (copied from another run folder?)");
+    std::ostringstream s;
+    s << "resuming from " << checkpoint_path << " at step " << sim.steps() << ", t = "
+      << sim.time() * 1e6 << " us";
+    info(s.str());
+  } else {
+    std::error_code ec;  // a checkpoint of an earlier run in this folder no longer applies
+    fs::remove(checkpoint_path, ec);
+    writer_ptr = std::make_unique<RunWriter>(out.h5_path);
+    writer_ptr->writeStatic({opt.resolved_scene_toml, opt.scene_source, scene.preset}, setup, scene);
+  }
+  RunWriter& writer = *writer_ptr;
+
   const long sample_steps = stepsPer(scene.output.force_sample_interval_us * 1e-6, dt);
   const long frame_steps = stepsPer(scene.output.frame_interval_us * 1e-6, dt);
+  const long checkpoint_steps = scene.output.checkpoint_interval_us > 0
+                                    ? stepsPer(scene.output.checkpoint_interval_us * 1e-6, dt)
+                                    : 0;
+  const double checkpoint_wall_s = scene.output.checkpoint_interval_wall_s;
   const double per_mm = 1e-3 / g.thickness;
   ForceSeries series;
   SampleAccumulator acc;
   double last_F_c = 0, last_F_t = 0, balance_error = 0;
+  double wall_before = 0;  // wall time of the earlier processes of a resumed run
+  if (opt.resume) {
+    series.cut_length_mm = std::move(loop.series_cut_length_mm);
+    series.F_c = std::move(loop.series_F_c);
+    series.F_t = std::move(loop.series_F_t);
+    acc.F_c = loop.acc_F_c;
+    acc.F_t = loop.acc_F_t;
+    acc.steps = loop.acc_steps;
+    last_F_c = loop.last_F_c;
+    last_F_t = loop.last_F_t;
+    balance_error = loop.balance_error;
+    wall_before = loop.wall_s;
+  }
   RunSummary& sum = out.summary;
   ProgressLine progress(opt.show_progress);
+  auto wallSince = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  auto last_checkpoint_wall = wall_start;
 
+  auto checkpoint = [&] {
+    writer.flush();  // run.h5 holds every sample and frame the checkpoint counts
+    RunLoopState l;
+    l.acc_F_c = acc.F_c;
+    l.acc_F_t = acc.F_t;
+    l.acc_steps = acc.steps;
+    l.last_F_c = last_F_c;
+    l.last_F_t = last_F_t;
+    l.balance_error = balance_error;
+    l.series_cut_length_mm = series.cut_length_mm;
+    l.series_F_c = series.F_c;
+    l.series_F_t = series.F_t;
+    l.frames = writer.frames();
+    l.samples = writer.samples();
+    l.frame_times = writer.frameTimes();
+    l.wall_s = wall_before + wallSince(wall_start);
+    writeCheckpoint(checkpoint_path, header, w, sim.saveState(), l);
+    last_checkpoint_wall = std::chrono::steady_clock::now();
+  };
   auto frame = [&] {
     writer.writeFrame(w, sim.time(), sim.steps(), cutLengthAt(w.tool.position.x()), last_F_c, last_F_t);
   };
@@ -128,18 +213,28 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
     }
   };
 
-  frame();
+  if (!opt.resume) frame();
   try {
-    for (long k = 0; k < setup.total_steps; ++k) {
-      if (opt.stop_requested && opt.stop_requested->load(std::memory_order_relaxed)) {
+    for (long k = sim.steps(); k < setup.total_steps; ++k) {
+      const bool stop =
+          (opt.stop_requested && opt.stop_requested->load(std::memory_order_relaxed)) ||
+          (opt.stop_after_steps > 0 && sim.steps() >= opt.stop_after_steps);
+      if (stop) {
+        checkpoint();
         sum.status = RunStatus::Interrupted;
-        sum.message = "interrupted by a signal at step " + std::to_string(sim.steps());
+        sum.message = "interrupted at step " + std::to_string(sim.steps()) +
+                      "; continue with chipdem run --resume " + opt.out_dir;
         break;
       }
       sim.step();
       acc.add(w.tool.force_on_tool);
       if (sim.steps() % sample_steps == 0) sample();
       if (sim.steps() % frame_steps == 0) frame();
+      if (sim.steps() < setup.total_steps &&
+          ((checkpoint_steps > 0 && sim.steps() % checkpoint_steps == 0) ||
+           (checkpoint_wall_s > 0 && (k & 255) == 0 &&
+            wallSince(last_checkpoint_wall) >= checkpoint_wall_s)))
+        checkpoint();
       if ((k & 255) == 0) {
         std::ostringstream s;
         s.precision(3);
@@ -157,7 +252,7 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
   progress.finish();
   if (acc.steps > 0) sample();
 
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double wall = wall_before + wallSince(wall_start);
   const SeriesStats fc = steadyStats(series.cut_length_mm, series.F_c,
                                      g.steady_state_from_cut * 1e3, g.cut_length * 1e3);
   const SeriesStats ft = steadyStats(series.cut_length_mm, series.F_t,
@@ -186,6 +281,11 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
   writer.writeContour(w.tool.contour, sim.time(), g.thickness);
   writer.writeSummary(sum);
   writeXdmf(out.xdmf_path, "run.h5", sum.particles, writer.frameTimes());
+  writer_ptr.reset();  // run.h5 closed before the checkpoint goes
+  if (sum.status == RunStatus::Completed) {
+    std::error_code ec;  // nothing is left to resume
+    fs::remove(checkpoint_path, ec);
+  }
   return out;
 }
 

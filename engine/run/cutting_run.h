@@ -17,6 +17,11 @@ struct RunOptions {
   bool show_progress = false;                        // a live line on stderr (terminals)
   const std::atomic<bool>* stop_requested = nullptr; // set by a signal handler
   std::function<void(const std::string&)> info;      // one-line messages (may be empty)
+  // Continue from out_dir/checkpoint.h5 and append to out_dir/run.h5; the scene must be the
+  // one stored in the checkpoint (resolved_scene_toml is compared with it).
+  bool resume = false;
+  // Tests: behave as if a stop signal came after this many steps in total (0: never).
+  long stop_after_steps = 0;
 };
 
 struct RunOutcome {
@@ -25,7 +30,8 @@ struct RunOutcome {
 };
 
 // Runs the cut; never throws for simulation failures (they end up in summary.status and
-// message); throws h5::IoError when outputs cannot be written.
+// message); throws h5::IoError when outputs cannot be written and CheckpointError
+// (engine/io/checkpoint.h) when a resume finds no usable checkpoint.
 RunOutcome runCut(const SceneSpec& scene, const RunOptions& options);
 
 }  // namespace chipdem

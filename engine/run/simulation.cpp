@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "engine/geometry/cell_list.h"
 #include "engine/laws/beam_bond.h"
@@ -43,6 +45,42 @@ Simulation::Simulation(World& world, const SimulationParams& params)
   params_.time_step = 0;
   computeForces();
   params_.time_step = dt;
+}
+
+SimulationState Simulation::saveState() const {
+  SimulationState s;
+  s.time = time_;
+  s.steps = steps_;
+  s.list_builds = list_builds_;
+  s.x_at_build = x_at_build_;
+  s.y_at_build = y_at_build_;
+  s.fracture_dissipated = fracture_dissipated_;
+  s.tool_work = tool_work_;
+  s.external_work = external_work_;
+  s.tool_friction_dissipated = tool_friction_dissipated_;
+  s.tool_damping_dissipated = tool_damping_dissipated_;
+  return s;
+}
+
+void Simulation::restoreState(const SimulationState& s) {
+  const std::size_t n = w_.particles.size();
+  if (s.x_at_build.size() != n || s.y_at_build.size() != n)
+    throw std::invalid_argument("simulation state has " + std::to_string(s.x_at_build.size()) +
+                                " list-build positions for " + std::to_string(n) + " particles");
+  time_ = s.time;
+  steps_ = s.steps;
+  list_builds_ = s.list_builds;
+  x_at_build_ = s.x_at_build;
+  y_at_build_ = s.y_at_build;
+  fracture_dissipated_ = s.fracture_dissipated;
+  tool_work_ = s.tool_work;
+  external_work_ = s.external_work;
+  tool_friction_dissipated_ = s.tool_friction_dissipated;
+  tool_damping_dissipated_ = s.tool_damping_dissipated;
+  max_displacement_sq_ = 0;  // recomputed by the next drift before it is used
+  max_overlap_fraction_seen_ = 0;  // recomputed by the next contact phase
+  last_broken_.clear();
+  w_.pairs.resizeOutputs();
 }
 
 void Simulation::step() {

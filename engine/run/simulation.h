@@ -35,6 +35,16 @@ inline constexpr std::array<const char*, 9> kStepPhases = {
     "bond-forces",         "contact-forces",  "gather-forces",
     "tool-forces",         "kick-half",       "check-invariants"};
 
+// The Simulation's own state between steps (the World holds the rest): what a checkpoint needs
+// to continue bit for bit. The list-build positions decide when the next rebuild happens.
+struct SimulationState {
+  double time = 0;
+  long steps = 0, list_builds = 0;
+  std::vector<double> x_at_build, y_at_build;
+  double fracture_dissipated = 0, tool_work = 0, external_work = 0;
+  double tool_friction_dissipated = 0, tool_damping_dissipated = 0;
+};
+
 class Simulation {
  public:
   Simulation(World& world, const SimulationParams& params);
@@ -47,6 +57,10 @@ class Simulation {
   // Bonds broken in the last step, ascending.
   const std::vector<BrokenBondEvent>& lastBroken() const { return last_broken_; }
   long neighbourListBuilds() const { return list_builds_; }
+  SimulationState saveState() const;
+  // Continues from a saved state; the World must hold the matching particle, bond, pair and
+  // tool state (throws std::invalid_argument when the sizes do not fit).
+  void restoreState(const SimulationState& s);
 
  private:
   void kickHalfAndDrift();

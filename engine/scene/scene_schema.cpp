@@ -154,6 +154,10 @@ std::vector<KeyDescriptor> buildSchema() {
                         "simulated time between stored frames, us"));
   k.push_back(numberKey(CHIPDEM_SCENE_FIELD(output.force_sample_interval_us), positive(),
                         "simulated time between tool force samples, us"));
+  k.push_back(numberKey(CHIPDEM_SCENE_FIELD(output.checkpoint_interval_us), nonNegative(),
+                        "simulated time between checkpoints (DIR/checkpoint.h5), us; 0: off"));
+  k.push_back(numberKey(CHIPDEM_SCENE_FIELD(output.checkpoint_interval_wall_s), nonNegative(),
+                        "wall-clock time between checkpoints, s; 0: off"));
 
   k.push_back(numberKey(CHIPDEM_SCENE_FIELD(probes.contour_bin_um), positive(),
                         "bin length along the tool contour for pressure/shear profiles, um"));

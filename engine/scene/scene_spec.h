@@ -76,6 +76,8 @@ struct NumericsSpec {
 struct OutputSpec {
   double frame_interval_us = 0.5;
   double force_sample_interval_us = 0.05;
+  double checkpoint_interval_us = 5.0;        // simulated time between checkpoints, 0 = off
+  double checkpoint_interval_wall_s = 300.0;  // wall time between checkpoints, 0 = off
 };
 
 struct ProbesSpec {

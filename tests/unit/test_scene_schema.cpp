@@ -181,7 +181,8 @@ TEST(SceneSchema, PhysicalRangesOfNamedKeys) {
 
 TEST(SceneSchema, LengthsModuliStrengthsDensitiesAndSpeedsMustBePositive) {
   const std::set<std::string> may_be_zero = {"tool.edge_radius_um", "cut.start_gap_um", "specimen.margin_ahead_mm", "specimen.margin_behind_mm",
-                                             "numerics.global_damping_per_us"};  // a rate: 0 is "none"
+                                             "numerics.global_damping_per_us",  // a rate: 0 is "none"
+                                             "output.checkpoint_interval_us"};  // 0: no checkpoints
   const std::vector<std::string> positive_units = {"_um", "_mm", "_GPa", "_MPa", "_kg_per_m3", "_m_per_s", "_us"};
   int checked = 0;
   for (const auto& key : sceneSchema()) {

@@ -1,0 +1,205 @@
+// Checkpoint and restart (issue 7): a run stopped and resumed (twice) is bit-identical to the
+// same run uninterrupted; a checkpoint of another scene, or a damaged one, is refused.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/io/checkpoint.h"
+#include "engine/io/run_reader.h"
+#include "engine/run/cutting_run.h"
+#include "engine/scene/scene_loader.h"
+#include "engine/scene/scene_printer.h"
+
+namespace chipdem {
+namespace {
+
+namespace fs = std::filesystem;
+
+SceneSpec shortCut(double theta_deg = 45.0) {
+  SceneSources src;
+  src.preset = "preview";
+  src.overrides = {"cut.cut_length_mm=0.05", "output.checkpoint_interval_us=1",
+                   "specimen.fibre_orientation_deg=" + std::to_string(theta_deg)};
+  return loadScene(src);
+}
+
+RunOptions optionsFor(const SceneSpec& scene, const std::string& name, bool fresh = true) {
+  const fs::path dir = fs::path(CHIPDEM_BINARY_DIR) / "test_output" / name;
+  if (fresh) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.resolved_scene_toml = printScene(scene);
+  return opt;
+}
+
+// Equal bit for bit (NaN included).
+bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+TEST(Checkpoint, InterruptedAndResumedRunIsBitIdentical) {
+  const SceneSpec scene = shortCut();
+  const RunOutcome full = runCut(scene, optionsFor(scene, "ckpt_full"));
+  ASSERT_EQ(full.summary.status, RunStatus::Completed) << full.summary.message;
+  EXPECT_FALSE(fs::exists(fs::path(full.h5_path).parent_path() / "checkpoint.h5"))
+      << "a completed run leaves no checkpoint";
+  const long total = full.summary.steps;
+  ASSERT_GT(total, 300);
+
+  // Stop first in the middle of the sample interval with the largest cutting force (the tool
+  // is in contact, its springs are loaded, the accumulator is half full), between two periodic
+  // checkpoints; resume, stop again, resume to the end.
+  long stop1 = 0;
+  {
+    io::RunReader r(full.h5_path);
+    const auto f = r.readForces();
+    const auto peak = std::max_element(f.F_c_N_per_mm.begin(), f.F_c_N_per_mm.end()) - f.F_c_N_per_mm.begin();
+    ASSERT_GT(f.F_c_N_per_mm[peak], 1.0) << "the tool never pushes hard: the test proves little";
+    stop1 = std::lround((f.time_s[peak] - 0.5e-6 * scene.output.force_sample_interval_us) /
+                        full.summary.time_step_s);
+  }
+  RunOptions opt = optionsFor(scene, "ckpt_resumed");
+  opt.stop_after_steps = stop1;
+  const RunOutcome first = runCut(scene, opt);
+  ASSERT_EQ(first.summary.status, RunStatus::Interrupted) << first.summary.message;
+  EXPECT_EQ(first.summary.steps, stop1);
+  const fs::path checkpoint = fs::path(opt.out_dir) / "checkpoint.h5";
+  ASSERT_TRUE(fs::exists(checkpoint));
+  EXPECT_EQ(readCheckpointHeader(checkpoint.string()).step, stop1);
+
+  opt.resume = true;
+  opt.stop_after_steps = 2 * total / 3 + 3;
+  const RunOutcome second = runCut(scene, opt);
+  ASSERT_EQ(second.summary.status, RunStatus::Interrupted) << second.summary.message;
+  EXPECT_EQ(second.summary.steps, 2 * total / 3 + 3);
+
+  opt.stop_after_steps = 0;
+  const RunOutcome last = runCut(scene, opt);
+  ASSERT_EQ(last.summary.status, RunStatus::Completed) << last.summary.message;
+  EXPECT_EQ(last.summary.steps, total);
+  EXPECT_FALSE(fs::exists(checkpoint));
+
+  const RunSummary& a = full.summary;
+  const RunSummary& b = last.summary;
+  EXPECT_EQ(a.mean_F_c_N_per_mm, b.mean_F_c_N_per_mm);
+  EXPECT_EQ(a.std_F_c_N_per_mm, b.std_F_c_N_per_mm);
+  EXPECT_EQ(a.mean_F_t_N_per_mm, b.mean_F_t_N_per_mm);
+  EXPECT_EQ(a.std_F_t_N_per_mm, b.std_F_t_N_per_mm);
+  EXPECT_EQ(a.bonds_broken, b.bonds_broken);
+  EXPECT_EQ(a.energy_balance_error, b.energy_balance_error);
+  EXPECT_EQ(a.frames, b.frames);
+  EXPECT_GT(a.bonds_broken, 0) << "the cut should break bonds, or the test proves little";
+
+  io::RunReader ra(full.h5_path), rb(last.h5_path);
+  ASSERT_EQ(ra.frameCount(), rb.frameCount());
+  for (int k = 0; k < ra.frameCount(); ++k) {
+    const auto fa = ra.readFrame(k), fb = rb.readFrame(k);
+    EXPECT_EQ(fa.step, fb.step) << "frame " << k;
+    EXPECT_EQ(fa.position_m, fb.position_m) << "frame " << k;
+    EXPECT_EQ(fa.rotation_rad, fb.rotation_rad) << "frame " << k;
+  }
+  const auto fa = ra.readForces(), fb = rb.readForces();
+  ASSERT_GT(fa.size(), 10u);
+  EXPECT_TRUE(sameBits(fa.time_s, fb.time_s));
+  EXPECT_TRUE(sameBits(fa.F_c_N_per_mm, fb.F_c_N_per_mm));
+  EXPECT_TRUE(sameBits(fa.F_t_N_per_mm, fb.F_t_N_per_mm));
+  const auto ea = ra.readEnergy(), eb = rb.readEnergy();
+  ASSERT_TRUE(ea && eb);
+  EXPECT_TRUE(sameBits(ea->tool_work_J_per_mm, eb->tool_work_J_per_mm));
+  EXPECT_TRUE(sameBits(ea->friction_dissipated_J_per_mm, eb->friction_dissipated_J_per_mm));
+  EXPECT_TRUE(sameBits(ea->contact_J_per_mm, eb->contact_J_per_mm));
+  const auto ba = ra.readBonds(), bb = rb.readBonds();
+  ASSERT_TRUE(ba && bb);
+  EXPECT_TRUE(sameBits(ba->broken_time_s, bb->broken_time_s));
+  EXPECT_EQ(ba->failure_mode, bb->failure_mode);
+  const auto ca = ra.readToolContour(), cb = rb.readToolContour();
+  EXPECT_TRUE(sameBits(ca.normal_pressure_MPa, cb.normal_pressure_MPa));
+  EXPECT_TRUE(sameBits(ca.abrasion_index_J_per_m2, cb.abrasion_index_J_per_m2));
+  const auto sb = rb.readSummary();
+  ASSERT_TRUE(sb.has_value());
+  EXPECT_EQ(sb->status, "completed");
+  EXPECT_EQ(sb->mean_F_c_N_per_mm, a.mean_F_c_N_per_mm);
+}
+
+// Stops a run of `scene` after `steps` steps in `name`; returns its options.
+RunOptions interrupted(const SceneSpec& scene, const std::string& name, long steps = 100) {
+  RunOptions opt = optionsFor(scene, name);
+  opt.stop_after_steps = steps;
+  const RunOutcome out = runCut(scene, opt);
+  EXPECT_EQ(out.summary.status, RunStatus::Interrupted) << out.summary.message;
+  opt.stop_after_steps = 0;
+  opt.resume = true;
+  return opt;
+}
+
+TEST(Checkpoint, CheckpointOfAnotherSceneIsRefused) {
+  const SceneSpec a = shortCut(45.0), b = shortCut(90.0);
+  RunOptions opt_a = interrupted(a, "ckpt_scene_a");
+  const RunOptions opt_b = interrupted(b, "ckpt_scene_b");
+  // Resuming with another scene than the checkpoint's.
+  EXPECT_THROW(runCut(b, opt_a), CheckpointError);
+  // A checkpoint copied from another run folder (its own scene, but not run.h5's).
+  fs::copy_file(fs::path(opt_b.out_dir) / "checkpoint.h5", fs::path(opt_a.out_dir) / "checkpoint.h5",
+                fs::copy_options::overwrite_existing);
+  try {
+    runCut(b, opt_a);
+    FAIL() << "a checkpoint of another run folder was accepted";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("another scene"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Checkpoint, DamagedCheckpointIsRefusedNamingTheFile) {
+  const SceneSpec scene = shortCut();
+  const RunOptions opt = interrupted(scene, "ckpt_damaged");
+  const fs::path path = fs::path(opt.out_dir) / "checkpoint.h5";
+  const auto size = fs::file_size(path);
+  const fs::path saved = fs::path(opt.out_dir) / "saved.h5";
+  fs::copy_file(path, saved);
+  auto expectRefused = [&](const char* what) {
+    try {
+      runCut(scene, opt);
+      ADD_FAILURE() << what << " checkpoint was accepted";
+    } catch (const CheckpointError& e) {
+      EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+    }
+  };
+  fs::resize_file(path, size / 2);
+  expectRefused("a truncated");
+  // Overwrite the superblock, and bytes in the raw data of two state arrays (which only the
+  // checksum can see).
+  auto rawOffset = [&](const char* dataset) {
+    const hid_t file = H5Fopen(saved.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    const hid_t d = H5Dopen2(file, dataset, H5P_DEFAULT);
+    const haddr_t at = H5Dget_offset(d);
+    H5Dclose(d);
+    H5Fclose(file);
+    EXPECT_NE(at, HADDR_UNDEF) << dataset;
+    return static_cast<std::uintmax_t>(at);
+  };
+  for (std::uintmax_t at : {std::uintmax_t{0}, rawOffset("particles/vx") + 16, rawOffset("pairs/spring")}) {
+    fs::copy_file(saved, path, fs::copy_options::overwrite_existing);
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(at));
+    const char junk[8] = {'\x5a', '\x5a', '\x5a', '\x5a', '\x5a', '\x5a', '\x5a', '\x5a'};
+    f.write(junk, sizeof junk);
+    f.close();
+    expectRefused("a corrupted");
+  }
+  fs::remove(path);
+  expectRefused("a missing");
+  // The intact one still resumes to the end.
+  fs::copy_file(saved, path);
+  EXPECT_EQ(runCut(scene, opt).summary.status, RunStatus::Completed);
+}
+
+}  // namespace
+}  // namespace chipdem
