@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "engine/io/checkpoint.h"
 #include "engine/io/run_reader.h"
 #include "engine/scene/scene_loader.h"
 
@@ -127,12 +128,25 @@ CaseInspection inspectCase(const std::string& out_dir, const StudyCase& c) {
   }
 }
 
-void prepareCaseDir(const std::string& out_dir, const StudyCase& c) {
+bool caseCanResume(const std::string& out_dir, const std::string& id) {
+  const fs::path checkpoint = fs::path(caseDir(out_dir, id)) / "checkpoint.h5";
+  if (!fs::exists(checkpoint) || !fs::exists(caseRunPath(out_dir, id))) return false;
+  try {
+    readCheckpointHeader(checkpoint.string());
+    io::RunReader run(caseRunPath(out_dir, id));
+    return true;
+  } catch (const std::exception&) {  // CheckpointError, RunFileError: start the case afresh
+    return false;
+  }
+}
+
+void prepareCaseDir(const std::string& out_dir, const StudyCase& c, bool resume) {
   const fs::path dir = caseDir(out_dir, c.id);
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw StudyError("cannot create case folder '" + dir.string() + "': " + ec.message());
-  for (const char* name : {"run.h5", "run.xdmf", "outcome.txt", "log.txt"}) fs::remove(dir / name, ec);
+  for (const char* name : {"run.h5", "run.xdmf", "outcome.txt", "log.txt", "checkpoint.h5"})
+    if (!resume || std::string(name) == "outcome.txt") fs::remove(dir / name, ec);
   fs::remove_all(dir / "frames", ec);
   fs::remove_all(dir / "plots", ec);
   writeText(caseScenePath(out_dir, c.id), c.resolved_toml);

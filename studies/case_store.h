@@ -35,9 +35,14 @@ struct CaseInspection {
 CaseInspection inspectCase(const std::string& out_dir, const StudyCase& c);
 
 // Prepares the case folder for a (re)run: creates it, writes scene.toml, removes the outputs of
-// an earlier unfinished attempt (run.h5, run.xdmf, outcome.txt, frames/). Throws StudyError
+// an earlier unfinished attempt (run.h5, run.xdmf, outcome.txt, frames/; with `resume`, only
+// outcome.txt, frames/ and plots/: run.h5 and checkpoint.h5 carry on). Throws StudyError
 // when the folder cannot be written.
-void prepareCaseDir(const std::string& out_dir, const StudyCase& c);
+void prepareCaseDir(const std::string& out_dir, const StudyCase& c, bool resume = false);
+
+// An interrupted case that `chipdem run --resume` can continue: its run.h5 reads and its
+// checkpoint.h5 is a chipdem checkpoint of this version (the scene is checked by the resume).
+bool caseCanResume(const std::string& out_dir, const std::string& id);
 
 // Records why a case process ended without a usable run.h5 (read back by inspectCase).
 void writeCaseOutcome(const std::string& out_dir, const std::string& id, const std::string& message);

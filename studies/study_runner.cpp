@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <ostream>
 #include <sstream>
 
@@ -76,10 +77,14 @@ bool needsRun(const CaseInspection& inspection, bool retry_failed) {
 
 int threadsPerCase(int jobs) { return std::max(1, availableCores() / std::max(1, jobs)); }
 
-CaseJob jobFor(const StudyRunOptions& o, const StudyCase& c, int jobs) {
+CaseJob jobFor(const StudyRunOptions& o, const StudyCase& c, int jobs, bool resume) {
   CaseJob job;
   job.id = c.id;
-  job.argv = {o.executable, "run", caseScenePath(o.out_dir, c.id), "--out", caseDir(o.out_dir, c.id), "--quiet"};
+  // An interrupted case with a usable checkpoint continues from it (bit-identical results).
+  if (resume)
+    job.argv = {o.executable, "run", "--resume", caseDir(o.out_dir, c.id), "--quiet"};
+  else
+    job.argv = {o.executable, "run", caseScenePath(o.out_dir, c.id), "--out", caseDir(o.out_dir, c.id), "--quiet"};
   if (o.render) job.argv.push_back("--render");
   job.log_path = caseLogPath(o.out_dir, c.id);
   job.pid_path = casePidPath(o.out_dir, c.id);
@@ -119,18 +124,23 @@ RunTally runCases(const StudyRunOptions& o, const std::vector<const StudyCase*>&
   RunTally tally;
   std::vector<CaseJob> jobs;
   std::map<std::string, const StudyCase*> by_id;
+  std::set<std::string> resuming;
   const int parallel = o.jobs > 0 ? o.jobs : availableCores();
   for (const StudyCase* c : selected) {
     if (!needsRun(found.at(c->id), o.retry_failed)) {
       ++tally.skipped;
       continue;
     }
-    jobs.push_back(jobFor(o, *c, parallel));
+    const bool resume = found.at(c->id).state == CaseState::kInterrupted && caseCanResume(o.out_dir, c->id);
+    if (resume) resuming.insert(c->id);
+    jobs.push_back(jobFor(o, *c, parallel, resume));
     by_id[c->id] = c;
   }
   StudyProgress progress(o.progress ? &io.err : nullptr, static_cast<int>(selected.size()), tally.skipped, parallel);
   LaunchCallbacks callbacks;
-  callbacks.before_start = [&](const CaseJob& job) { prepareCaseDir(o.out_dir, *by_id.at(job.id)); };
+  callbacks.before_start = [&](const CaseJob& job) {
+    prepareCaseDir(o.out_dir, *by_id.at(job.id), resuming.count(job.id) > 0);
+  };
   callbacks.started = [&](const CaseJob&) { progress.started(); };
   callbacks.finished = [&](const CaseProcessResult& r) {
     recordOutcome(o, *by_id.at(r.id), r);

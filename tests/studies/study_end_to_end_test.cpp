@@ -180,6 +180,56 @@ TEST(StudyResume, KilledCaseIsRerunAndCaseCollectMatchesAPlainRun) {
   EXPECT_EQ(withoutTimings(readCsv(array + "/summary.csv")), withoutTimings(plain));
 }
 
+TEST(StudyResume, KilledCaseContinuesFromItsCheckpoint) {
+  const std::string out = freshDir("resume_checkpoint");
+  const std::string text =
+      "preset = \"preview\"\n[overrides]\n\"cut.cut_length_mm\" = 0.1\n"
+      "\"output.checkpoint_interval_us\" = 0.5\n"
+      "[[axis]]\nkey = \"specimen.fibre_orientation_deg\"\nvalues = [90]\n";
+  const std::string study = writeStudy(out, text);
+  std::ostringstream err;
+  const StudyRunOptions plain_options = optionsFor(study, out + "/plain", &err);
+  ASSERT_EQ(runStudy(plain_options), StudyExit::kOk) << err.str();
+  const Table plain = readCsv(out + "/plain/summary.csv");
+
+  const StudyRunOptions o = optionsFor(study, out + "/killed", &err);
+  StudyExit first = StudyExit::kOk;
+  std::thread run([&] { first = runStudy(o); });
+  const std::string id = plain[1][column(plain, "case_id")];
+  const fs::path checkpoint = fs::path(caseDir(o.out_dir, id)) / "checkpoint.h5";
+  const std::string pid_file = casePidPath(o.out_dir, id);
+  for (int i = 0; i < 600 && !(fs::exists(checkpoint) && fs::exists(pid_file)); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  pid_t pid = 0;
+  std::ifstream(pid_file) >> pid;
+  ASSERT_GT(pid, 0);
+  kill(pid, SIGKILL);
+  run.join();
+  ASSERT_EQ(first, StudyExit::kCasesFailed) << "the case finished before the kill: " << err.str();
+  ASSERT_TRUE(fs::exists(checkpoint));
+  // Mark run.h5: a resumed case appends to it, a case run afresh would write a new file.
+  {
+    const hid_t f = H5Fopen(caseRunPath(o.out_dir, id).c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t a = H5Acreate2(f, "test_marker", H5T_NATIVE_INT, space, H5P_DEFAULT, H5P_DEFAULT);
+    const int one = 1;
+    H5Awrite(a, H5T_NATIVE_INT, &one);
+    H5Aclose(a);
+    H5Sclose(space);
+    H5Fclose(f);
+  }
+  ASSERT_EQ(runStudy(o), StudyExit::kOk) << err.str();
+  {
+    const hid_t f = H5Fopen(caseRunPath(o.out_dir, id).c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    EXPECT_GT(H5Aexists(f, "test_marker"), 0) << "the case was run again from the start";
+    H5Fclose(f);
+  }
+  EXPECT_FALSE(fs::exists(checkpoint));
+  EXPECT_EQ(withoutTimings(readCsv(out + "/killed/summary.csv")), withoutTimings(plain));
+}
+
 TEST(StudyFailures, FailingCaseIsRecordedAndChangedParametersAreRefused) {
   const std::string out = freshDir("failing");
   const std::string text =
