@@ -1,6 +1,7 @@
 // `chipdem run [SCENE.toml] [--set key=value]... [--preset NAME] --out DIR`
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -162,7 +163,11 @@ int runCommand(const RunArgs& a) {
     return kExitBadInput;
   } catch (const h5::IoError& e) {
     std::cerr << "chipdem run: " << e.what() << "\n";
-    return kExitIoError;
+    // A file HDF5 failed to write (full disk) may fail to close too, and HDF5's exit handler
+    // then crashes on it: leave without running it (what was flushed stays readable).
+    std::cout.flush();
+    std::cerr.flush();
+    std::_Exit(kExitIoError);
   } catch (const std::invalid_argument& e) {
     std::cerr << "chipdem run: " << e.what() << "\n";
     return kExitBadInput;

@@ -15,6 +15,9 @@ extern "C" void onStopSignal(int sig) {
 const std::atomic<bool>& installStopSignals() {
   std::signal(SIGINT, onStopSignal);
   std::signal(SIGTERM, onStopSignal);
+  // A file-size limit (ulimit -f, a batch system's quota) makes write() fail with EFBIG
+  // instead of killing the process, so the run reports it and keeps its last checkpoint.
+  std::signal(SIGXFSZ, SIG_IGN);
   return g_stop;
 }
 

@@ -1,6 +1,11 @@
 #include "engine/io/checkpoint.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 
 #include "engine/io/hdf5_handles.h"
@@ -149,9 +154,14 @@ void writeCheckpoint(const std::string& path, const CheckpointHeader& header, co
   RunLoopState& r = const_cast<RunLoopState&>(loop);
   const std::string tmp = path + ".tmp";
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  // Built in memory (HDF5 core driver) and written with plain POSIX calls: a full disk or an
+  // I/O error then ends in a clean IoError, never in an HDF5 file that cannot be closed.
+  std::vector<unsigned char> image;
   {
-    const hid_t id = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (id < 0) throw h5::IoError("cannot create " + tmp + " (is the folder writable?)");
+    Handle fapl(h5::check(H5Pcreate(H5P_FILE_ACCESS), "create file access properties"), H5Pclose);
+    h5::check(H5Pset_fapl_core(fapl, 1 << 20, 0), "select the in-memory driver", tmp);
+    const hid_t id = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    if (id < 0) throw h5::IoError("cannot create the checkpoint image for " + path);
     Handle file(id, H5Fclose);
     h5::writeAttribute(file, "format", std::string(kFormat));
     h5::writeAttribute(file, "format_version", header.format_version);
@@ -169,13 +179,42 @@ void writeCheckpoint(const std::string& path, const CheckpointHeader& header, co
       Handle parent = openGroupPath(file, name);
       h5::writeDataset(parent, leaf(name), v);
     });
-    Handle state = h5::createGroup(file, "state");
-    forEachScalar(w, s, r, [&](const char* name, auto& v) { h5::writeAttribute(state, name, v); });
+    {
+      Handle state = h5::createGroup(file, "state");
+      forEachScalar(w, s, r, [&](const char* name, auto& v) { h5::writeAttribute(state, name, v); });
+    }
     h5::writeAttribute(file, "state_fnv1a", hex64(stateChecksum(w, s, r)));
-    if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw h5::IoError("cannot write " + tmp);
+    if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0) throw h5::IoError("cannot build the checkpoint image");
+    const ssize_t size = H5Fget_file_image(file, nullptr, 0);
+    if (size <= 0) throw h5::IoError("cannot build the checkpoint image");
+    image.resize(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(file, image.data(), image.size()) != size)
+      throw h5::IoError("cannot build the checkpoint image");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw h5::IoError("cannot rename " + tmp + " to " + path);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw h5::IoError("cannot create " + tmp + ": " + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < image.size()) {
+    const ssize_t n = ::write(fd, image.data() + done, image.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = n < 0 ? std::strerror(errno) : "short write";
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw h5::IoError("cannot write " + tmp + ": " + why + " (the previous checkpoint is kept)");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) {
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw h5::IoError("cannot write " + tmp + ": " + why + " (the previous checkpoint is kept)");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw h5::IoError("cannot rename " + tmp + " to " + path + ": " + why);
+  }
 }
 
 CheckpointHeader readCheckpointHeader(const std::string& path) {

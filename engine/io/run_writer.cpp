@@ -284,7 +284,8 @@ void RunWriter::writeSummary(const RunSummary& r) {
 
 void RunWriter::flush() {
   flushSamples();
-  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0)
+    throw h5::IoError("cannot write " + path_ + " (disk full?); what was flushed before stays readable");
 }
 
 void writeXdmf(const std::string& xdmf_path, const std::string& h5_name, long n,

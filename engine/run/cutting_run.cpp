@@ -122,7 +122,13 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
     r.samples = loop.samples;
     r.frame_times = loop.frame_times;
     r.thickness_m = g.thickness;
-    writer_ptr = std::make_unique<RunWriter>(out.h5_path, r);
+    try {
+      writer_ptr = std::make_unique<RunWriter>(out.h5_path, r);
+    } catch (const h5::IoError& e) {  // the run file is an input here: damaged or missing
+      const std::string what = e.what();
+      throw CheckpointError("cannot resume " + out.h5_path + ": " +
+                            (what.find(out.h5_path) == std::string::npos ? what + " (the file is damaged)" : what));
+    }
     if (writer_ptr->storedScene() != opt.resolved_scene_toml)
       throw CheckpointError("checkpoint " + checkpoint_path + " belongs to another scene than " +
                             out.h5_path + " (copied from another run folder?)");

@@ -22,4 +22,12 @@ expect_exit 2 "missing scene file" -- "$CHIPDEM" run "$WORK/none.toml" --out "$W
 
 touch "$WORK/readonly" && chmod 0444 "$WORK/readonly"
 expect_exit 4 "output path is a file" -- "$CHIPDEM" run --preset preview --out "$WORK/readonly"
+expect_exit 4 "output folder below a file" -- "$CHIPDEM" run --preset preview --out "$WORK/readonly/sub"
+expect_stderr "cannot create output folder" "output folder below a file: message"
+if [ "$(id -u)" -ne 0 ]; then  # root writes into read-only folders anyway
+  mkdir -p "$WORK/ro" && chmod 0555 "$WORK/ro"
+  expect_exit 4 "read-only output folder" -- "$CHIPDEM" run --preset preview --out "$WORK/ro"
+  expect_stderr "not writable" "read-only output folder: message"
+  chmod 0755 "$WORK/ro"
+fi
 finish

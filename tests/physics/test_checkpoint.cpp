@@ -201,5 +201,50 @@ TEST(Checkpoint, DamagedCheckpointIsRefusedNamingTheFile) {
   EXPECT_EQ(runCut(scene, opt).summary.status, RunStatus::Completed);
 }
 
+// Rewrites a string attribute of the root of an HDF5 file.
+void setRootString(const std::string& path, const char* name, const std::string& value) {
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  H5Adelete(f, name);
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.size() + 1);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t a = H5Acreate2(f, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, type, value.c_str());
+  H5Aclose(a);
+  H5Sclose(space);
+  H5Tclose(type);
+  H5Fclose(f);
+}
+
+TEST(Checkpoint, CheckpointOfAnotherVersionIsRefused) {
+  const SceneSpec scene = shortCut();
+  const RunOptions opt = interrupted(scene, "ckpt_version");
+  const std::string path = (fs::path(opt.out_dir) / "checkpoint.h5").string();
+  setRootString(path, "program_version", "0.0.1-other");
+  try {
+    runCut(scene, opt);
+    FAIL() << "a checkpoint of another version was accepted";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("written by chipdem 0.0.1-other"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+  setRootString(path, "format", "something-else");
+  EXPECT_THROW(runCut(scene, opt), CheckpointError);
+}
+
+TEST(Checkpoint, DamagedRunFileIsRefusedOnResume) {
+  const SceneSpec scene = shortCut();
+  const RunOptions opt = interrupted(scene, "ckpt_damaged_run");
+  const fs::path run = fs::path(opt.out_dir) / "run.h5";
+  fs::resize_file(run, fs::file_size(run) / 3);
+  try {
+    runCut(scene, opt);
+    FAIL() << "a truncated run.h5 was accepted";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find(run.string()), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace chipdem
