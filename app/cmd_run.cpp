@@ -1,5 +1,10 @@
 // `chipdem run [SCENE.toml] [--set key=value]... [--preset NAME] --out DIR`
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <cstdlib>
 #include <filesystem>
@@ -144,6 +149,19 @@ int runCommand(const RunArgs& a) {
     return kExitBadInput;
   }
   if (int rc = prepareOutDir(out_dir); rc != kExitOk) return rc;
+  // One run per folder: a second one would truncate run.h5 and delete the checkpoint of the
+  // first. The lock goes with the process (also on kill -9).
+  const std::string lock_path = (std::filesystem::path(out_dir) / ".chipdem.lock").string();
+  const int lock_fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (lock_fd < 0) {
+    std::cerr << "chipdem run: cannot create " << lock_path << ": " << std::strerror(errno) << "\n";
+    return kExitIoError;
+  }
+  if (::flock(lock_fd, LOCK_EX | LOCK_NB) != 0) {
+    std::cerr << "chipdem run: another chipdem run is writing to '" << out_dir
+              << "'; wait for it or use another --out\n";
+    return kExitIoError;
+  }
   if (a.threads > 0) scene.numerics.threads = a.threads;
 
   RunOptions opt;

@@ -7,9 +7,9 @@ SCENE=(--preset preview --set cut.cut_length_mm=0.1 --set output.checkpoint_inte
 [ ! -e "$WORK/ref/checkpoint.h5" ] || fail "a completed run left its checkpoint"
 expect_exit 0 "plot the reference" -- "$CHIPDEM" plot "$WORK/ref/run.h5" --out "$WORK/ref_plots"
 
-# start_run NAME: runs the scene into $WORK/NAME in the background, waits for a checkpoint.
+# start_run NAME [ARGS]: runs the scene into $WORK/NAME in the background, waits for a checkpoint.
 start_run() {
-  "$CHIPDEM" run "${SCENE[@]}" --out "$WORK/$1" > "$WORK/$1.out" 2> "$WORK/$1.err" &
+  "$CHIPDEM" run "${SCENE[@]}" "${@:2}" --out "$WORK/$1" > "$WORK/$1.out" 2> "$WORK/$1.err" &
   pid=$!
   for _ in $(seq 1 200); do [ -e "$WORK/$1/checkpoint.h5" ] && break; sleep 0.05; done
   [ -e "$WORK/$1/checkpoint.h5" ] || fail "$1: no checkpoint written"
@@ -44,4 +44,14 @@ wait "$pid" 2> /dev/null
 [ ! -e "$WORK/kill/checkpoint.h5.tmp" ] || echo "note: kill -9 hit a checkpoint being written (the previous one stays)"
 expect_exit 0 "kill -9: run.h5 readable" -- "$CHIPDEM" plot "$WORK/kill/run.h5" --out "$WORK/kill_before"
 resume_and_compare kill
+
+# Wall-clock checkpoints only (the interval keys do not change the physics); a second run into
+# the same folder meanwhile is refused and damages nothing.
+start_run wall --set output.checkpoint_interval_us=0 --set output.checkpoint_interval_wall_s=0.02
+expect_exit 4 "second run into a busy folder" -- "$CHIPDEM" run "${SCENE[@]}" --out "$WORK/wall"
+expect_stderr "another chipdem run" "second run: message"
+sleep 0.2
+kill -KILL "$pid"
+wait "$pid" 2> /dev/null
+resume_and_compare wall
 finish
