@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
+#include <utility>
 
 namespace chipdem {
 
@@ -40,31 +41,37 @@ RunWriter::RunWriter(const std::string& path, const Resume& r) : path_(path) {
   if (id < 0) throw h5::IoError("cannot open " + path + " for appending (missing, damaged or not writable)");
   file_ = Handle(id, H5Fclose);
   per_mm_ = 1e-3 / r.thickness_m;
-  for (const char* group : {"summary", "bonds", "tool/contour"})
-    if (h5::exists(file_, group)) h5::check(H5Ldelete(file_, group, H5P_DEFAULT), "delete", group);
-  auto truncate = [&](const std::string& group, const char* name) {
+  // Check everything first: a refused resume leaves the file as it was.
+  if (storedScene() != r.resolved_toml)
+    throw SceneMismatch(path + " holds another scene than the checkpoint (copied from another run folder?)");
+  std::vector<std::pair<std::string, const char*>> series;
+  for (const char* name : kSampleSeries) series.emplace_back("forces", name);
+  for (const char* name : kEnergySeries) series.emplace_back("energy", name);
+  for (const char* name : {"time_s", "position_x_m", "position_y_m"}) series.emplace_back("tool", name);
+  for (const auto& [group, name] : series) {
     Handle g(h5::check(H5Gopen2(file_, group.c_str(), H5P_DEFAULT), "open group " + group), H5Gclose);
     const hsize_t have = h5::datasetLength(g, name);
     if (have < static_cast<hsize_t>(r.samples))
       throw h5::IoError(path + ": /" + group + "/" + name + " holds " + std::to_string(have) +
-                        " samples, the checkpoint " + std::to_string(r.samples));
-    h5::setLength(g, name, static_cast<std::size_t>(r.samples));
+                        " samples, the checkpoint counts " + std::to_string(r.samples));
+  }
+  auto frameName = [](long k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frames/%06ld", k);
+    return std::string(name);
   };
-  for (const char* name : kSampleSeries) truncate("forces", name);
-  for (const char* name : kEnergySeries) truncate("energy", name);
-  for (const char* name : {"time_s", "position_x_m", "position_y_m"}) truncate("tool", name);
-  for (long k = r.frames;; ++k) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frames/%06ld", k);
-    if (!h5::exists(file_, name)) break;
-    h5::check(H5Ldelete(file_, name, H5P_DEFAULT), "delete", name);
-  }
-  for (long k = 0; k < r.frames; ++k) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frames/%06ld", k);
-    if (!h5::exists(file_, name))
+  for (long k = 0; k < r.frames; ++k)
+    if (!h5::exists(file_, frameName(k)))
       throw h5::IoError(path + ": frame " + std::to_string(k) + " written before the checkpoint is missing");
+  // Then drop what came after the checkpoint.
+  for (const char* group : {"summary", "bonds", "tool/contour"})
+    if (h5::exists(file_, group)) h5::check(H5Ldelete(file_, group, H5P_DEFAULT), "delete", group);
+  for (const auto& [group, name] : series) {
+    Handle g(h5::check(H5Gopen2(file_, group.c_str(), H5P_DEFAULT), "open group " + group), H5Gclose);
+    h5::setLength(g, name, static_cast<std::size_t>(r.samples));
   }
+  for (long k = r.frames; h5::exists(file_, frameName(k)); ++k)
+    h5::check(H5Ldelete(file_, frameName(k).c_str(), H5P_DEFAULT), "delete", frameName(k));
   frames_ = r.frames;
   samples_ = r.samples;
   frame_times_ = r.frame_times;

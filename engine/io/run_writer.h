@@ -21,17 +21,23 @@ struct SampleRecord {
   double balance_error;
 };
 
+struct SceneMismatch : h5::IoError {
+  using h5::IoError::IoError;
+};
+
 class RunWriter {
  public:
   // Creates (or truncates) `path`; throws h5::IoError naming the path.
   explicit RunWriter(const std::string& path);
   // Reopens an existing run.h5 to continue from a checkpoint: drops the frames from index
   // `frames` on and the samples from index `samples` on (written after the checkpoint), and the
-  // end-of-run groups /bonds, /tool/contour and /summary. Throws h5::IoError naming the path.
+  // end-of-run groups /bonds, /tool/contour and /summary. Throws h5::IoError naming the path,
+  // and SceneMismatch when the file holds another scene; both before anything is changed.
   struct Resume {
     long frames = 0, samples = 0;
     std::vector<double> frame_times;
     double thickness_m = 1;
+    std::string resolved_toml;  // must equal /scene/resolved_toml, checked before any change
   };
   RunWriter(const std::string& path, const Resume& resume);
   // /scene/resolved_toml of the file.

@@ -122,16 +122,17 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
     r.samples = loop.samples;
     r.frame_times = loop.frame_times;
     r.thickness_m = g.thickness;
+    r.resolved_toml = opt.resolved_scene_toml;
     try {
       writer_ptr = std::make_unique<RunWriter>(out.h5_path, r);
+    } catch (const SceneMismatch& e) {
+      throw CheckpointError("checkpoint " + checkpoint_path + " belongs to another scene than " +
+                            out.h5_path + " (copied from another run folder?)");
     } catch (const h5::IoError& e) {  // the run file is an input here: damaged or missing
       const std::string what = e.what();
       throw CheckpointError("cannot resume " + out.h5_path + ": " +
                             (what.find(out.h5_path) == std::string::npos ? what + " (the file is damaged)" : what));
     }
-    if (writer_ptr->storedScene() != opt.resolved_scene_toml)
-      throw CheckpointError("checkpoint " + checkpoint_path + " belongs to another scene than " +
-                            out.h5_path + " (copied from another run folder?)");
     std::ostringstream s;
     s << "resuming from " << checkpoint_path << " at step " << sim.steps() << ", t = "
       << sim.time() * 1e6 << " us";

@@ -142,8 +142,11 @@ RunOptions interrupted(const SceneSpec& scene, const std::string& name, long ste
 
 TEST(Checkpoint, CheckpointOfAnotherSceneIsRefused) {
   const SceneSpec a = shortCut(45.0), b = shortCut(90.0);
-  RunOptions opt_a = interrupted(a, "ckpt_scene_a");
-  const RunOptions opt_b = interrupted(b, "ckpt_scene_b");
+  // b stops earlier: its checkpoint counts fewer samples and frames than a's run.h5 holds.
+  RunOptions opt_a = interrupted(a, "ckpt_scene_a", 1500);
+  const RunOptions opt_b = interrupted(b, "ckpt_scene_b", 100);
+  const fs::path saved = fs::path(opt_a.out_dir) / "saved.h5";
+  fs::copy_file(fs::path(opt_a.out_dir) / "checkpoint.h5", saved);
   // Resuming with another scene than the checkpoint's.
   EXPECT_THROW(runCut(b, opt_a), CheckpointError);
   // A checkpoint copied from another run folder (its own scene, but not run.h5's).
@@ -155,6 +158,9 @@ TEST(Checkpoint, CheckpointOfAnotherSceneIsRefused) {
   } catch (const CheckpointError& e) {
     EXPECT_NE(std::string(e.what()).find("another scene"), std::string::npos) << e.what();
   }
+  // The refusals left run.h5 as it was: a's own checkpoint resumes it to the end.
+  fs::copy_file(saved, fs::path(opt_a.out_dir) / "checkpoint.h5", fs::copy_options::overwrite_existing);
+  EXPECT_EQ(runCut(a, opt_a).summary.status, RunStatus::Completed);
 }
 
 TEST(Checkpoint, DamagedCheckpointIsRefusedNamingTheFile) {
