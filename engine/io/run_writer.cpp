@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
+#include <utility>
 
 namespace chipdem {
 
@@ -32,6 +33,59 @@ RunWriter::RunWriter(const std::string& path) : path_(path) {
   const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (id < 0) throw h5::IoError("cannot create " + path + " (is the folder writable?)");
   file_ = Handle(id, H5Fclose);
+}
+
+RunWriter::RunWriter(const std::string& path, const Resume& r) : path_(path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (id < 0) throw h5::IoError("cannot open " + path + " for appending (missing, damaged or not writable)");
+  file_ = Handle(id, H5Fclose);
+  per_mm_ = 1e-3 / r.thickness_m;
+  // Check everything first: a refused resume leaves the file as it was.
+  if (storedScene() != r.resolved_toml)
+    throw SceneMismatch(path + " holds another scene than the checkpoint (copied from another run folder?)");
+  std::vector<std::pair<std::string, const char*>> series;
+  for (const char* name : kSampleSeries) series.emplace_back("forces", name);
+  for (const char* name : kEnergySeries) series.emplace_back("energy", name);
+  for (const char* name : {"time_s", "position_x_m", "position_y_m"}) series.emplace_back("tool", name);
+  for (const auto& [group, name] : series) {
+    Handle g(h5::check(H5Gopen2(file_, group.c_str(), H5P_DEFAULT), "open group " + group), H5Gclose);
+    const hsize_t have = h5::datasetLength(g, name);
+    if (have < static_cast<hsize_t>(r.samples))
+      throw h5::IoError(path + ": /" + group + "/" + name + " holds " + std::to_string(have) +
+                        " samples, the checkpoint counts " + std::to_string(r.samples));
+  }
+  auto frameName = [](long k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frames/%06ld", k);
+    return std::string(name);
+  };
+  for (long k = 0; k < r.frames; ++k)
+    if (!h5::exists(file_, frameName(k)))
+      throw h5::IoError(path + ": frame " + std::to_string(k) + " written before the checkpoint is missing");
+  // Then drop what came after the checkpoint.
+  for (const char* group : {"summary", "bonds", "tool/contour"})
+    if (h5::exists(file_, group)) h5::check(H5Ldelete(file_, group, H5P_DEFAULT), "delete", group);
+  for (const auto& [group, name] : series) {
+    Handle g(h5::check(H5Gopen2(file_, group.c_str(), H5P_DEFAULT), "open group " + group), H5Gclose);
+    h5::setLength(g, name, static_cast<std::size_t>(r.samples));
+  }
+  for (long k = r.frames; h5::exists(file_, frameName(k)); ++k)
+    h5::check(H5Ldelete(file_, frameName(k).c_str(), H5P_DEFAULT), "delete", frameName(k));
+  frames_ = r.frames;
+  samples_ = r.samples;
+  frame_times_ = r.frame_times;
+  {
+    Handle frames(h5::check(H5Gopen2(file_, "frames", H5P_DEFAULT), "open group frames"), H5Gclose);
+    H5Adelete(frames, "count");
+    writeAttribute(frames, "count", frames_);
+  }
+  flush();
+}
+
+std::string RunWriter::storedScene() const {
+  Handle s(h5::check(H5Gopen2(file_, "scene", H5P_DEFAULT), "open group scene"), H5Gclose);
+  return h5::readString(s, "resolved_toml");
 }
 
 void RunWriter::writeStatic(const SceneRecord& scene, const CuttingSetup& setup,
@@ -97,7 +151,10 @@ void RunWriter::writeStatic(const SceneRecord& scene, const CuttingSetup& setup,
   flush();
 }
 
-void RunWriter::addSample(const SampleRecord& s) { pending_.push_back(s); }
+void RunWriter::addSample(const SampleRecord& s) {
+  pending_.push_back(s);
+  ++samples_;
+}
 
 void RunWriter::flushSamples() {
   if (pending_.empty()) return;
@@ -235,7 +292,8 @@ void RunWriter::writeSummary(const RunSummary& r) {
 
 void RunWriter::flush() {
   flushSamples();
-  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0)
+    throw h5::IoError("cannot write " + path_ + " (disk full?); what was flushed before stays readable");
 }
 
 void writeXdmf(const std::string& xdmf_path, const std::string& h5_name, long n,
