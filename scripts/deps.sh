@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages chipdem needs, only those that are missing (needs root).
 set -euo pipefail
 packages=(cmake g++ make pkg-config libvtk9-dev libosmesa6-dev libeigen3-dev libcli11-dev
-          libhdf5-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev ffmpeg)
+          libhdf5-dev libtomlplusplus-dev libgtest-dev libbenchmark-dev ffmpeg
+          clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

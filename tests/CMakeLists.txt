@@ -20,3 +20,12 @@ endif()
 if(CHIPDEM_BUILD_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studies/CMakeLists.txt)
   add_subdirectory(studies)
 endif()
+
+# Fuzzing the scene parser and --set (libFuzzer from clang; bounded time). Found inputs that
+# broke something are kept in tests/fuzz/corpus/scene/ and replayed on every run.
+find_program(CHIPDEM_CLANGXX clang++)
+if(CHIPDEM_CLANGXX)
+  add_test(NAME fuzz.scene
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run-fuzz.sh 30 ${PROJECT_BINARY_DIR}/fuzz)
+  set_tests_properties(fuzz.scene PROPERTIES TIMEOUT 600 LABELS fuzz)
+endif()
