@@ -25,7 +25,7 @@ endif()
 # broke something are kept in tests/fuzz/corpus/scene/ and replayed on every run.
 find_program(CHIPDEM_CLANGXX clang++)
 if(CHIPDEM_CLANGXX)
-  add_test(NAME fuzz.scene
+  add_test(NAME fuzz.parsers
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run-fuzz.sh 30 ${PROJECT_BINARY_DIR}/fuzz)
-  set_tests_properties(fuzz.scene PROPERTIES TIMEOUT 600 LABELS fuzz)
+  set_tests_properties(fuzz.parsers PROPERTIES TIMEOUT 600 LABELS fuzz)
 endif()
