@@ -1,4 +1,5 @@
 #include "studies/contact_sheet.h"
+#include "studies/image_compose.h"
 
 #include <vtkImageData.h>
 #include <vtkStdString.h>
@@ -20,56 +21,6 @@ namespace {
 constexpr int kLabelHeight = 28;
 constexpr int kGap = 4;
 
-vtkSmartPointer<vtkImageData> blankRgb(int width, int height, unsigned char grey) {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(width, height, 1);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  std::memset(image->GetScalarPointer(), grey, static_cast<std::size_t>(width) * height * 3);
-  return image;
-}
-
-// Copies an RGB image into `sheet` with its lower-left corner at (x0, y0).
-void blit(vtkImageData* tile, vtkImageData* sheet, int x0, int y0) {
-  int td[3], sd[3];
-  tile->GetDimensions(td);
-  sheet->GetDimensions(sd);
-  const int components = tile->GetNumberOfScalarComponents();
-  for (int y = 0; y < td[1] && y0 + y < sd[1]; ++y) {
-    for (int x = 0; x < td[0] && x0 + x < sd[0]; ++x) {
-      auto* from = static_cast<unsigned char*>(tile->GetScalarPointer(x, y, 0));
-      auto* to = static_cast<unsigned char*>(sheet->GetScalarPointer(x0 + x, y0 + y, 0));
-      for (int c = 0; c < 3; ++c) to[c] = from[std::min(c, components - 1)];
-    }
-  }
-}
-
-// Draws `text` (black) into `sheet` with its lower-left corner near (x0, y0).
-void drawLabel(const std::string& text, vtkImageData* sheet, int x0, int y0, int max_width) {
-  vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
-  if (!renderer || text.empty()) return;
-  auto property = vtkSmartPointer<vtkTextProperty>::New();
-  property->SetFontSize(15);
-  property->SetColor(0, 0, 0);
-  property->SetFontFamilyToArial();
-  auto label = vtkSmartPointer<vtkImageData>::New();
-  int extent[2] = {0, 0};
-  if (!renderer->RenderString(property, vtkStdString(text), label, extent, 72)) return;
-  int ld[3], sd[3];
-  label->GetDimensions(ld);
-  sheet->GetDimensions(sd);
-  const int components = label->GetNumberOfScalarComponents();
-  for (int y = 0; y < std::min(ld[1], extent[1]); ++y) {
-    for (int x = 0; x < std::min({ld[0], extent[0], max_width}); ++x) {
-      if (x0 + x >= sd[0] || y0 + y >= sd[1]) continue;
-      auto* from = static_cast<unsigned char*>(label->GetScalarPointer(x, y, 0));
-      auto* to = static_cast<unsigned char*>(sheet->GetScalarPointer(x0 + x, y0 + y, 0));
-      const double alpha = components == 4 ? from[3] / 255.0 : 1.0;
-      for (int c = 0; c < 3; ++c) to[c] = static_cast<unsigned char>(to[c] * (1 - alpha) + from[c] * alpha);
-    }
-  }
-}
-
-// The case's frame nearest the middle of its cut, or a grey tile when there is none.
 vtkSmartPointer<vtkImageData> tileImage(const SheetTile& tile, render::FrameRenderer& renderer, int w, int h) {
   try {
     io::RunReader run(tile.run_path);
