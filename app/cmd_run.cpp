@@ -213,7 +213,7 @@ CommandAction registerRunCommand(CLI::App& app) {
                   "Continue the run in DIR from DIR/checkpoint.h5 (written periodically and on Ctrl-C)");
   run->add_option("--set", args->sets, "Override a scene key: key=value (repeatable)");
   run->add_option("--preset", args->preset, "Resolution and numerics: preview | default | fine");
-  run->add_option("--threads", args->threads, "OpenMP threads (0: all cores)")->check(CLI::NonNegativeNumber);
+  run->add_option("--threads", args->threads, "OpenMP threads (0: all cores, or one below 1,000 discs where two are slower)")->check(CLI::NonNegativeNumber);
   run->add_flag("--print-scene", args->print_scene, "Print the full resolved scene and exit");
   run->add_flag("--list-models", args->list_models, "List the registered bond and contact laws");
   run->add_flag("--quiet,-q", args->quiet, "No progress and no summary on the terminal");
