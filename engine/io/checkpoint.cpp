@@ -87,6 +87,11 @@ void forEachScalar(World& w, SimulationState& s, RunLoopState& r, F&& f) {
   f("external_work", s.external_work); f("tool_friction_dissipated", s.tool_friction_dissipated);
   f("tool_damping_dissipated", s.tool_damping_dissipated);
   f("active_particle_steps", s.active_particle_steps);
+  OutflowAccount& o = s.outflow;
+  f("outflow_discs", o.discs); f("outflow_mass", o.mass);
+  f("outflow_momentum_x", o.momentum_x); f("outflow_momentum_y", o.momentum_y);
+  f("outflow_energy", o.energy); f("outflow_fastest_speed", o.fastest_speed);
+  f("outflow_fastest_disc", o.fastest_disc); f("outflow_fastest_step", o.fastest_step);
   f("acc_F_c", r.acc_F_c); f("acc_F_t", r.acc_F_t); f("acc_steps", r.acc_steps);
   f("last_F_c", r.last_F_c); f("last_F_t", r.last_F_t); f("balance_error", r.balance_error);
   f("frames", r.frames); f("samples", r.samples); f("wall_s", r.wall_s);

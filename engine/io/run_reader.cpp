@@ -393,6 +393,7 @@ std::optional<EnergySeries> RunReader::readEnergy() const {
   e.fracture_dissipated_J_per_mm = r("fracture_dissipated_J_per_mm");
   e.tool_work_J_per_mm = r("tool_work_J_per_mm");
   e.balance_error = r("balance_error");
+  e.outflow_J_per_mm = impl_->exists(g + "outflow_J_per_mm") ? r("outflow_J_per_mm") : std::vector<double>(t, 0.0);
   return e;
 }
 
@@ -426,15 +427,22 @@ std::optional<RunSummary> RunReader::readSummary() const {
   i("steps", s.steps);
   i("active_particle_steps", s.active_particle_steps);
   i("chip_particles", s.chip_particles);
-  i("discs_escaped", s.discs_escaped);
+  i("discs_outflow", s.discs_outflow);
   d("time_step_s", s.time_step_s);
   d("simulated_time_s", s.simulated_time_s);
   d("wall_time_s", s.wall_time_s);
   d("particle_steps_per_s", s.particle_steps_per_s);
   d("energy_balance_error", s.energy_balance_error);
   d("mass_scaling_factor", s.mass_scaling_factor);
-  d("fastest_escape_m_per_s", s.fastest_escape_m_per_s);
-  d("escape_speed_bound_m_per_s", s.escape_speed_bound_m_per_s);
+  d("outflow_mass_kg_per_mm", s.outflow_mass_kg_per_mm);
+  d("outflow_energy_J_per_mm", s.outflow_energy_J_per_mm);
+  d("fastest_outflow_m_per_s", s.fastest_outflow_m_per_s);
+  d("outflow_speed_bound_m_per_s", s.outflow_speed_bound_m_per_s);
+  if (impl_->hasAttr(id, "outflow_momentum_N_s_per_mm")) {
+    const auto m = impl_->readAttrArray<double>(id, "/summary", "outflow_momentum_N_s_per_mm", H5T_NATIVE_DOUBLE);
+    if (m.size() != 2) throw RunFileError(path_, "/summary@outflow_momentum_N_s_per_mm", "expected 2 values");
+    s.outflow_momentum_N_s_per_mm = {m[0], m[1]};
+  }
   return s;
 }
 

@@ -125,6 +125,7 @@ struct EnergySeries {
   std::vector<double> time_s, kinetic_J_per_mm, bond_J_per_mm, contact_J_per_mm,
       damping_dissipated_J_per_mm, friction_dissipated_J_per_mm, fracture_dissipated_J_per_mm,
       tool_work_J_per_mm, balance_error;
+  std::vector<double> outflow_J_per_mm;  // carried out through the outflow boundary; absent before: 0
 };
 
 // /summary attributes.
@@ -136,8 +137,11 @@ struct RunSummary {
   std::int64_t bonds_broken = 0, bonds_broken_fibre = 0, bonds_broken_matrix = 0,
                bonds_broken_interface = 0, bonds_broken_tensile = 0, bonds_broken_shear = 0;
   std::int64_t particles = 0, bonds = 0, steps = 0, chip_particles = 0;
-  std::int64_t discs_escaped = 0;  // absent in files before it: 0
-  double fastest_escape_m_per_s = 0, escape_speed_bound_m_per_s = 0;  // absent before: 0
+  // Through the outflow boundary; absent in files before it: 0.
+  std::int64_t discs_outflow = 0;
+  double outflow_mass_kg_per_mm = 0, outflow_energy_J_per_mm = 0;
+  std::array<double, 2> outflow_momentum_N_s_per_mm{0, 0};
+  double fastest_outflow_m_per_s = 0, outflow_speed_bound_m_per_s = 0;
   std::int64_t active_particle_steps = 0;  // 0 in files written before it existed
   double time_step_s = 0, simulated_time_s = 0, wall_time_s = 0, particle_steps_per_s = 0;
   double energy_balance_error = 0, mass_scaling_factor = 0;

@@ -25,7 +25,7 @@ const char* kSampleSeries[] = {"time_s", "cut_length_mm", "F_c_N_per_mm", "F_t_N
 const char* kEnergySeries[] = {"time_s", "kinetic_J_per_mm", "bond_J_per_mm", "contact_J_per_mm",
                                "damping_dissipated_J_per_mm", "friction_dissipated_J_per_mm",
                                "fracture_dissipated_J_per_mm", "tool_work_J_per_mm",
-                               "balance_error"};
+                               "outflow_J_per_mm", "balance_error"};
 }  // namespace
 
 RunWriter::RunWriter(const std::string& path) : path_(path) {
@@ -186,6 +186,7 @@ void RunWriter::flushSamples() {
   h5::appendDoubles(e, "fracture_dissipated_J_per_mm",
                     column([&](auto& s) { return k * s.energy.fracture_dissipated; }));
   h5::appendDoubles(e, "tool_work_J_per_mm", column([&](auto& s) { return k * s.energy.tool_work; }));
+  h5::appendDoubles(e, "outflow_J_per_mm", column([&](auto& s) { return k * s.energy.outflow; }));
   h5::appendDoubles(e, "balance_error", column([](auto& s) { return s.balance_error; }));
   pending_.clear();
 }
@@ -288,9 +289,13 @@ void RunWriter::writeSummary(const RunSummary& r) {
   writeAttribute(g, "energy_balance_error", r.energy_balance_error);
   writeAttribute(g, "mass_scaling_factor", r.mass_scaling_factor);
   writeAttribute(g, "chip_particles", r.chip_particles);
-  writeAttribute(g, "discs_escaped", r.discs_escaped);
-  writeAttribute(g, "fastest_escape_m_per_s", r.fastest_escape_m_per_s);
-  writeAttribute(g, "escape_speed_bound_m_per_s", r.escape_speed_bound_m_per_s);
+  writeAttribute(g, "discs_outflow", r.discs_outflow);
+  writeAttribute(g, "outflow_mass_kg_per_mm", r.outflow_mass_kg_per_mm);
+  writeAttribute(g, "outflow_momentum_N_s_per_mm",
+                 std::vector<double>(r.outflow_momentum_N_s_per_mm.begin(), r.outflow_momentum_N_s_per_mm.end()));
+  writeAttribute(g, "outflow_energy_J_per_mm", r.outflow_energy_J_per_mm);
+  writeAttribute(g, "fastest_outflow_m_per_s", r.fastest_outflow_m_per_s);
+  writeAttribute(g, "outflow_speed_bound_m_per_s", r.outflow_speed_bound_m_per_s);
   flush();
 }
 

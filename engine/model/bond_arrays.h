@@ -11,7 +11,8 @@ enum class BondType : std::uint8_t { Fibre = 0, Matrix = 1, Interface = 2 };
 inline constexpr int kBondTypeCount = 3;
 const char* bondTypeName(BondType t);  // "fibre", "matrix", "interface"
 
-enum class FailureMode : std::uint8_t { Intact = 0, Tensile = 1, Shear = 2, Compressive = 3 };
+// Outflow: not a failure; the bond was cut because one of its discs left the domain.
+enum class FailureMode : std::uint8_t { Intact = 0, Tensile = 1, Shear = 2, Compressive = 3, Outflow = 4 };
 
 // What decides that a bond of a type fails (crushing is the bond's own stress in every rule):
 // BondStress: the bond's own normal and shear stress against its tensile and shear strengths

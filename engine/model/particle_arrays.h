@@ -7,6 +7,10 @@ namespace chipdem {
 
 enum class ParticleKind : std::uint8_t { Fibre = 0, Matrix = 1 };
 
+// ParticleArrays::asleep of a disc that crossed the domain's outflow boundary
+// (engine/run/outflow.h): out of the model for good, resting where it crossed.
+inline constexpr std::uint8_t kLeftDomain = 2;
+
 struct ParticleArrays {
   // Kinematics.
   std::vector<double> x, y;            // m
@@ -30,7 +34,8 @@ struct ParticleArrays {
   std::vector<double> inv_inertia;     // 1/(kg m^2), 0 when clamped
   std::vector<std::uint8_t> kind;      // ParticleKind
   std::vector<std::uint8_t> clamped;   // 1: held fixed
-  std::vector<std::uint8_t> asleep;    // 1: frozen far-field disc (engine/run/sleep.h)
+  std::vector<std::uint8_t> asleep;    // 1: frozen far-field disc (engine/run/sleep.h);
+                                       // kLeftDomain: gone through the outflow boundary
   // Traction of the disc's virial stress on the fibre-parallel plane, Pa, tension positive:
   // sigma_22 across it and tau_12 along the fibres (engine/run/disc_stress.h, hashin_failure.h).
   // Computed only when a bond type fails on it, else 0; the failure rule needs nothing else.

@@ -37,7 +37,7 @@ struct SampleAccumulator {
 
 void countBroken(const BondArrays& b, RunSummary& s) {
   for (std::size_t k = 0; k < b.size(); ++k) {
-    if (!b.broken[k]) continue;
+    if (!b.broken[k] || b.failure_mode[k] == static_cast<std::uint8_t>(FailureMode::Outflow)) continue;
     ++s.bonds_broken;
     switch (static_cast<BondType>(b.type[k])) {
       case BondType::Fibre: ++s.bonds_broken_fibre; break;
@@ -63,12 +63,14 @@ long stepsPer(double interval_s, double dt) {
   return std::max(1L, static_cast<long>(std::llround(interval_s / dt)));
 }
 
-// Discs outside the domain, all slower than the bound (a faster one stops the run).
-std::string escapeMessage(const RunSummary& sum, const std::string& fastest_at) {
+// Discs gone through the outflow boundary, all slower than the bound (a faster one stops the run).
+std::string outflowMessage(const RunSummary& sum, const OutflowAccount& out) {
   std::ostringstream s;
   s.precision(3);
-  s << sum.discs_escaped << " discs outside the domain at the end; the fastest " << fastest_at
-    << ", within the bound of " << sum.escape_speed_bound_m_per_s
+  s << sum.discs_outflow << " discs left through the outflow boundary, carrying "
+    << sum.outflow_energy_J_per_mm << " J/mm; the fastest, disc " << out.fastest_disc
+    << " at step " << out.fastest_step << ", at " << out.fastest_speed
+    << " m/s, within the bound of " << sum.outflow_speed_bound_m_per_s
     << " m/s for ejection by brittle failure (fibre recoil, docs/accuracy.md)";
   return s.str();
 }
@@ -86,7 +88,6 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
   World& w = setup.world;
   const CuttingGeometry& g = setup.geometry;
   const double dt = setup.params.time_step;
-  const Domain domain = cuttingDomain(setup);  // from the state at t = 0, also when resuming
   if (scene.numerics.threads > 0)
     omp_set_num_threads(scene.numerics.threads);
   else if (static_cast<long>(w.particles.size()) < kParallelMinParticles)
@@ -166,11 +167,6 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
   ForceSeries series;
   SampleAccumulator acc;
   double last_F_c = 0, last_F_t = 0, balance_error = 0;
-  // Discs outside the domain: reported, not fatal (the rest of the run is still what it is).
-  // Not checkpointed: a resumed run finds the discs still outside at its next sample.
-  const double escape_bound = ejectionSpeedBound(w, g.cutting_speed);
-  FastestOutside fastest_escape;
-  std::string fastest_escape_at;
   double wall_before = 0;  // wall time of the earlier processes of a resumed run
   if (opt.resume) {
     series.cut_length_mm = std::move(loop.series_cut_length_mm);
@@ -213,8 +209,8 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
   auto frame = [&] {
     writer.writeFrame(w, sim.time(), sim.steps(), cutLengthAt(w.tool.position.x()), last_F_c, last_F_t);
   };
-  // check: stop on an escaped disc or the energy balance (not for the partial sample after
-  // a stop, which only records).
+  // check: stop on the energy balance (not for the partial sample after a stop, which only
+  // records).
   auto sample = [&](bool check) {
     last_F_c = acc.F_c / acc.steps / g.thickness * 1e-3;
     last_F_t = acc.F_t / acc.steps / g.thickness * 1e-3;
@@ -227,21 +223,6 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
     series.F_t.push_back(last_F_t);
     writer.addSample({sim.time(), cut_mm, last_F_c, last_F_t, w.tool.position, e, balance_error});
     if (!check) return;
-    if (const FastestOutside f = fastestDiscOutside(w.particles, domain);
-        f.disc >= 0 && f.speed > fastest_escape.speed) {
-      fastest_escape = f;
-      const std::string escape = describeEscape(w.particles, f.disc, domain);
-      fastest_escape_at = "at step " + std::to_string(sim.steps()) + ", " + escape;
-      // Faster than bond release can throw it: numerical, like an overlap beyond its bound.
-      if (f.speed > escape_bound) {
-        std::ostringstream s;
-        s.precision(3);
-        s << escape << ", above the bound of " << escape_bound
-          << " m/s for ejection by brittle failure: numerical, outside the stable region"
-             " (docs/accuracy.md)";
-        throw SimulationError(sim.steps(), f.disc, s.str());
-      }
-    }
     // The balance is meaningful once the tool has done work on the specimen.
     const bool engaged = cut_mm * 1e-3 > 2 * g.disc_diameter && e.tool_work * per_mm > 0;
     if (engaged && balance_error > scene.numerics.max_energy_balance_error) {
@@ -285,6 +266,7 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
         progress.update(double(k) / setup.total_steps, s.str());
       }
     }
+    if (sum.status == RunStatus::Completed) sim.applyOutflowBoundary();  // those crossed since the last list build
     if (sum.status == RunStatus::Completed && sim.steps() % frame_steps != 0) frame();
     if (sum.status == RunStatus::Completed && acc.steps > 0) sample(true);
   } catch (const SimulationError& e) {
@@ -316,12 +298,15 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
   sum.energy_balance_error = balance_error;
   sum.mass_scaling_factor = scene.numerics.mass_scaling_factor;
   sum.chip_particles = chipParticles(w, g.workpiece_height);
-  for (std::size_t i = 0; i < w.particles.size(); ++i)
-    sum.discs_escaped += !domain.contains(w.particles.x[i], w.particles.y[i]);
-  sum.fastest_escape_m_per_s = fastest_escape.speed;
-  sum.escape_speed_bound_m_per_s = escape_bound;
-  if (sum.status == RunStatus::Completed && fastest_escape.disc >= 0)
-    sum.message = escapeMessage(sum, fastest_escape_at);
+  const OutflowAccount& outflow = sim.outflow();
+  sum.discs_outflow = outflow.discs;
+  sum.outflow_mass_kg_per_mm = outflow.mass * per_mm;
+  sum.outflow_momentum_N_s_per_mm = {outflow.momentum_x * per_mm, outflow.momentum_y * per_mm};
+  sum.outflow_energy_J_per_mm = outflow.energy * per_mm;
+  sum.fastest_outflow_m_per_s = outflow.fastest_speed;
+  sum.outflow_speed_bound_m_per_s = setup.params.outflow.speed_bound;
+  if (sum.status == RunStatus::Completed && outflow.discs > 0)
+    sum.message = outflowMessage(sum, outflow);
   sum.frames = writer.frames();
   if (sum.status == RunStatus::Completed && fc.samples == 0 && sum.message.empty())
     sum.message = "no force sample in the steady part of the cut";

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "engine/laws/law_names.h"
+#include "engine/run/domain.h"
 #include "engine/specimen/lattice_builder.h"
 
 namespace chipdem {
@@ -145,6 +146,10 @@ CuttingSetup buildCuttingSetup(const SceneSpec& scene) {
   out.params.sleep.wake_distance = scene.numerics.sleep_wake_distance_um * 1e-6;
   const double travel = g.cut_length - g.tool_start_x;
   out.total_steps = static_cast<long>(std::ceil(travel / (g.cutting_speed * out.params.time_step)));
+  // An open boundary around what the cut needs (engine/run/outflow.h).
+  out.params.outflow.enabled = true;
+  out.params.outflow.domain = cuttingDomain(out);
+  out.params.outflow.speed_bound = ejectionSpeedBound(w, g.cutting_speed);
   return out;
 }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <string>
 
 namespace chipdem {
@@ -21,9 +22,13 @@ struct RunSummary {
   double time_step_s = 0, simulated_time_s = 0, wall_time_s = 0, particle_steps_per_s = 0;
   double energy_balance_error = 0, mass_scaling_factor = 1;
   long chip_particles = 0;
-  long discs_escaped = 0;  // discs outside the domain (engine/run/domain.h) at the end
-  double fastest_escape_m_per_s = 0;      // fastest disc seen outside the domain (0: none)
-  double escape_speed_bound_m_per_s = 0;  // ejectionSpeedBound: faster is numerical
+  // Through the outflow boundary (engine/run/outflow.h): what left, and at what speed.
+  long discs_outflow = 0;
+  double outflow_mass_kg_per_mm = 0;
+  std::array<double, 2> outflow_momentum_N_s_per_mm{0, 0};
+  double outflow_energy_J_per_mm = 0;      // kinetic, bond and contact energy carried out
+  double fastest_outflow_m_per_s = 0;      // fastest disc at its crossing (0: none)
+  double outflow_speed_bound_m_per_s = 0;  // ejectionSpeedBound: faster is numerical
   long frames = 0;
 };
 

@@ -38,7 +38,7 @@ void chunkOf(long n, int t, int threads, long& lo, long& hi) {
 
 double EnergySnapshot::balanceError(double initial_stored) const {
   const double work = tool_work + external_work;
-  const double accounted = stored() + dissipated() - initial_stored;
+  const double accounted = stored() + dissipated() + outflow - initial_stored;
   const double scale = std::max(std::abs(work), std::abs(accounted));
   if (scale <= 0) return 0;
   return std::abs(accounted - work) / scale;
@@ -58,7 +58,12 @@ Simulation::Simulation(World& world, const SimulationParams& params)
   buildActiveSets(w_, active_);
   rebuildPairs();
   rebuildToolCandidates();
-  // Forces at t = 0 with a zero step: springs and energy accounts must not advance yet.
+  computeForcesInPlace();  // at t = 0
+}
+
+// Forces at the current positions with a zero step: springs and energy accounts must not
+// advance, no time passes.
+void Simulation::computeForcesInPlace() {
   const double dt = params_.time_step;
   params_.time_step = 0;
   computeForces(false);
@@ -78,6 +83,7 @@ SimulationState Simulation::saveState() const {
   s.tool_friction_dissipated = tool_friction_dissipated_;
   s.tool_damping_dissipated = tool_damping_dissipated_;
   s.active_particle_steps = active_particle_steps_;
+  s.outflow = outflow_;
   return s;
 }
 
@@ -97,6 +103,7 @@ void Simulation::restoreState(const SimulationState& s) {
   tool_friction_dissipated_ = s.tool_friction_dissipated;
   tool_damping_dissipated_ = s.tool_damping_dissipated;
   active_particle_steps_ = s.active_particle_steps;
+  outflow_ = s.outflow;
   if (w_.particles.asleep.size() != n)
     throw std::invalid_argument("sleep flags for " + std::to_string(w_.particles.asleep.size()) +
                                 " of " + std::to_string(n) + " particles");
@@ -259,7 +266,10 @@ void Simulation::moveTool() {
 void Simulation::updateNeighbourLists() {
   const double half_skin = 0.5 * params_.skin;
   const bool particles_moved = max_displacement_sq_ > half_skin * half_skin;
-  if (particles_moved) rebuildPairs();
+  if (particles_moved) {
+    takeOutDiscsOutside();
+    rebuildPairs();
+  }
   const bool tool_moved =
       (w_.tool.position - w_.tool.position_at_candidates).squaredNorm() > half_skin * half_skin;
   if (particles_moved || tool_moved) rebuildToolCandidates();
@@ -279,11 +289,12 @@ void Simulation::rebuildPairs() {
   PairList next;
   {
     const auto found = findPairsLinkedCell(p.x, p.y, p.radius, params_.skin);
-    next.i.resize(found.size());
-    next.j.resize(found.size());
-    for (std::size_t k = 0; k < found.size(); ++k) {
-      next.i[k] = found[k].i;
-      next.j[k] = found[k].j;
+    next.i.reserve(found.size());
+    next.j.reserve(found.size());
+    for (const auto& f : found) {
+      if (p.asleep[f.i] == kLeftDomain || p.asleep[f.j] == kLeftDomain) continue;
+      next.i.push_back(f.i);
+      next.j.push_back(f.j);
     }
   }
   next.bond.assign(next.size(), -1);
@@ -343,6 +354,7 @@ void Simulation::rebuildToolCandidates() {
   const Vec2 lo = tool.position + tool.shape->boundsMin();
   const Vec2 hi = tool.position + tool.shape->boundsMax();
   for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.asleep[i] == kLeftDomain) continue;
     const double reach = p.radius[i] + params_.skin;
     if (p.x[i] > lo.x() - reach && p.x[i] < hi.x() + reach && p.y[i] > lo.y() - reach &&
         p.y[i] < hi.y() + reach)
@@ -704,8 +716,9 @@ EnergySnapshot Simulation::energy() const {
   const PairList& c = w_.pairs;
   for (std::size_t k = 0; k < c.size(); ++k) {
     if (c.bond[k] >= 0 && !b.broken[c.bond[k]]) continue;
-    const ContactParams& law = w_.contactLawFor(c.bond[k]);
     const auto i = c.i[k], j = c.j[k];
+    if (p.asleep[i] == kLeftDomain || p.asleep[j] == kLeftDomain) continue;  // out of the model
+    const ContactParams& law = w_.contactLawFor(c.bond[k]);
     const double overlap = p.radius[i] + p.radius[j] - std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
     if (overlap > 0) e.contact += normalSpringEnergy(overlap, law);
     e.contact += 0.5 * law.tangential_stiffness * c.spring[k] * c.spring[k];
@@ -724,6 +737,7 @@ EnergySnapshot Simulation::energy() const {
   e.fracture_dissipated += fracture_dissipated_;
   e.tool_work = tool_work_;
   e.external_work = external_work_;
+  e.outflow = outflow_.energy;
   return e;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/run/outflow.h"
 #include "engine/run/sleep.h"
 #include "engine/run/world.h"
 
@@ -15,15 +16,17 @@ struct SimulationParams {
   double skin = 0;                  // m, Verlet skin of the pair and tool lists
   double max_overlap_fraction = 0.5;  // of the smaller radius
   SleepParams sleep;                // far-field discs frozen (off by default)
+  OutflowBoundary outflow;          // discs crossing it leave the model (off by default)
 };
 
 struct EnergySnapshot {
   double kinetic = 0, bond = 0, contact = 0;  // J, stored
   double damping_dissipated = 0, friction_dissipated = 0, fracture_dissipated = 0;  // J
   double tool_work = 0, external_work = 0;    // J, done on the particles
+  double outflow = 0;                         // J, carried out through the outflow boundary
   double stored() const { return kinetic + bond + contact; }
   double dissipated() const { return damping_dissipated + friction_dissipated + fracture_dissipated; }
-  // |stored + dissipated - work| relative to the larger of work and stored + dissipated.
+  // |stored + dissipated + outflow - work| relative to the larger of work and the accounted sum.
   double balanceError(double initial_stored) const;
 };
 
@@ -45,6 +48,7 @@ struct SimulationState {
   double fracture_dissipated = 0, tool_work = 0, external_work = 0;
   double tool_friction_dissipated = 0, tool_damping_dissipated = 0;
   long active_particle_steps = 0;
+  OutflowAccount outflow;
 };
 
 class Simulation {
@@ -62,6 +66,12 @@ class Simulation {
   // Sum over the steps of the discs integrated (all of them unless some sleep).
   long activeParticleSteps() const { return active_particle_steps_; }
   const ActiveSets& activeSets() const { return active_; }
+  // Takes the discs outside the outflow boundary out of the model (engine/run/outflow.h) between
+  // steps, and recomputes the forces without them (no time passes); the step does the same at
+  // every list build. Throws SimulationError for a disc faster than the boundary's speed bound.
+  // Returns the number of discs taken out.
+  long applyOutflowBoundary();
+  const OutflowAccount& outflow() const { return outflow_; }
   SimulationState saveState() const;
   // Continues from a saved state; the World must hold the matching particle, bond, pair and
   // tool state (throws std::invalid_argument when the sizes do not fit).
@@ -86,8 +96,10 @@ class Simulation {
   void finishForces();
   void checkInvariants();
   void computeForces(bool kick);  // with a parallel region of its own (the constructor's call)
+  void computeForcesInPlace();    // computeForces(false) with no time passing
   void sizeThreadScratch();
 
+  long takeOutDiscsOutside();  // the outflow boundary without the rebuild that must follow
   void rebuildPairs();
   void rebuildToolCandidates();
   void rebuildContactIndex();
@@ -119,6 +131,7 @@ class Simulation {
   // Energy accounts not held per particle.
   double fracture_dissipated_ = 0, tool_work_ = 0, external_work_ = 0;
   double tool_friction_dissipated_ = 0, tool_damping_dissipated_ = 0;
+  OutflowAccount outflow_;
   SleepController sleep_;
   ActiveSets active_;
   double sleeping_max_disp_sq_ = 0;  // of the sleeping discs since the last list build

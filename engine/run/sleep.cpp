@@ -85,6 +85,7 @@ bool SleepController::pass(World& w, const std::vector<double>& x_at_build,
   const double tool_reach = params_.wake_distance + tool_travel_;
   bool changed = false;
   for (std::size_t i = 0; i < n; ++i) {
+    if (p.asleep[i] == kLeftDomain) continue;  // out of the model for good
     long cx, cy;
     cellOf(i, cx, cy);
     bool awake = false;

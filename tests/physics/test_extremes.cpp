@@ -2,12 +2,13 @@
 // Each case ends in the outcome the table below states:
 // - sound: completed; finite forces; energy balance error under numerics.max_energy_balance_error;
 //   no two discs not joined by an intact bond overlapping by more than
-//   numerics.max_overlap_fraction; every disc of the last frame inside the domain
-//   (engine/run/domain.h), or, if brittle failure flung some out, each left slower than the
-//   ejection-speed bound (twice the recoil speed of a bond broken at its strength, plus twice the
-//   cutting speed; tests/physics/test_fibre_recoil.cpp checks the recoil speed), and the run
-//   says how many and how fast; whether a case ejects is chaotic, so the count may be zero;
-// - stopped: a disc left faster than the bound, which bond release cannot explain: the run
+//   numerics.max_overlap_fraction; no disc escaping the domain (engine/run/domain.h): every
+//   disc of the last frame is inside it, except those that left through its outflow boundary
+//   (engine/run/outflow.h), which the run counts and books, each slower at its crossing than
+//   the ejection-speed bound (twice the recoil speed of a bond broken at its strength, plus
+//   twice the cutting speed; tests/physics/test_fibre_recoil.cpp checks the recoil speed);
+//   whether a case ejects is chaotic, so the count may be zero;
+// - stopped: a disc crossed faster than the bound, which bond release cannot explain: the run
 //   stops there with a diagnostic naming the disc, its speed and the bound (status failed, its
 //   output readable), as it does for an overlap or an energy error beyond their bounds. Results
 //   are bit-identical for a build, so the case stops every time; an engine change that moves
@@ -74,29 +75,38 @@ void expectSound(const SceneSpec& scene, const RunOutcome& out) {
   EXPECT_TRUE(bonds.has_value());
   if (!bonds) return;
   const auto& r = run.staticData().radius_m;
+  // No disc outside the domain but those the outflow boundary took out (they rest where they
+  // crossed), and the file says as much as the engine.
+  const Domain domain = cuttingDomain(buildCuttingSetup(scene));
+  std::vector<char> inside(r.size());
+  long outside = 0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    inside[i] = domain.contains(last.position_m[i][0], last.position_m[i][1]);
+    outside += !inside[i];
+  }
+  const auto written = run.readSummary();
+  EXPECT_EQ(written->discs_outflow, s.discs_outflow);
+  EXPECT_EQ(outside, s.discs_outflow);
+  EXPECT_GT(written->outflow_speed_bound_m_per_s, 0);
+  EXPECT_LE(written->fastest_outflow_m_per_s, written->outflow_speed_bound_m_per_s) << s.message;
+  if (outside > 0) {
+    EXPECT_EQ(s.message.rfind(std::to_string(outside) + " discs left through the outflow boundary", 0), 0u)
+        << s.message;
+    EXPECT_GT(written->outflow_energy_J_per_mm, 0);
+  }
   std::vector<std::vector<int>> bonded(r.size());
   for (std::size_t k = 0; k < bonds->size(); ++k)
     if (std::isnan(bonds->broken_time_s[k])) bonded[bonds->i[k]].push_back(bonds->j[k]);
   double worst = 0;
   for (std::size_t i = 0; i < r.size(); ++i)
     for (std::size_t j = i + 1; j < r.size(); ++j) {
+      if (!inside[i] || !inside[j]) continue;  // out of the model
       if (std::find(bonded[i].begin(), bonded[i].end(), int(j)) != bonded[i].end()) continue;
       const double dist = std::hypot(last.position_m[j][0] - last.position_m[i][0],
                                      last.position_m[j][1] - last.position_m[i][1]);
       worst = std::max(worst, (r[i] + r[j] - dist) / std::min(r[i], r[j]));
     }
   EXPECT_LE(worst, scene.numerics.max_overlap_fraction);
-  const Domain domain = cuttingDomain(buildCuttingSetup(scene));
-  long outside = 0;
-  for (const auto& p : last.position_m) outside += !domain.contains(p[0], p[1]);
-  // The engine's own count agrees with the file, and its verdict on the fastest disc outside.
-  const auto written = run.readSummary();
-  EXPECT_EQ(written->discs_escaped, outside);
-  EXPECT_GT(written->escape_speed_bound_m_per_s, 0);
-  EXPECT_LE(written->fastest_escape_m_per_s, written->escape_speed_bound_m_per_s) << s.message;
-  if (outside > 0) {
-    EXPECT_EQ(s.message.rfind(std::to_string(outside) + " discs outside the domain", 0), 0u) << s.message;
-  }
 }
 
 class Extremes : public ::testing::TestWithParam<Extreme> {};
@@ -117,7 +127,7 @@ TEST_P(Extremes, SoundOrExplained) {
     ASSERT_EQ(out.summary.status, RunStatus::Failed) << "expected a stop: " << out.summary.message;
     EXPECT_NE(out.summary.message.find("for ejection by brittle failure: numerical"), std::string::npos)
         << out.summary.message;
-    EXPECT_GT(out.summary.fastest_escape_m_per_s, out.summary.escape_speed_bound_m_per_s);
+    EXPECT_GT(out.summary.fastest_outflow_m_per_s, out.summary.outflow_speed_bound_m_per_s);
     io::RunReader run(out.h5_path);  // and the file it leaves reads back
     EXPECT_GE(run.frameCount(), 1);
     return;

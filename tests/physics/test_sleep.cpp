@@ -145,7 +145,11 @@ TEST(Sleep, CutKeepsItsForcesAndSavesParticleSteps) {
   const RunOutcome on = runIn(previewCut(true), "sleep_cut_on");
   ASSERT_EQ(off.summary.status, RunStatus::Completed) << off.summary.message;
   ASSERT_EQ(on.summary.status, RunStatus::Completed) << on.summary.message;
-  EXPECT_EQ(off.summary.active_particle_steps, off.summary.particles * off.summary.steps);
+  // Without sleep every disc is integrated at every step until it leaves through the outflow
+  // boundary (engine/run/outflow.h).
+  EXPECT_LE(off.summary.active_particle_steps, off.summary.particles * off.summary.steps);
+  EXPECT_GE(off.summary.active_particle_steps,
+            (off.summary.particles - off.summary.discs_outflow) * off.summary.steps);
   EXPECT_LT(on.summary.active_particle_steps, 0.97 * on.summary.particles * on.summary.steps)
       << "sleep saved under 3 % of the particle-steps: the test proves little";
   // The coarse preview cut is chaotic (F_c fluctuates by several times its mean, and a

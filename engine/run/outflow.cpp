@@ -1,0 +1,80 @@
+// Simulation::applyOutflowBoundary (engine/run/outflow.h): sequential, in index order, so the
+// result does not depend on the thread count.
+#include <cmath>
+#include <sstream>
+
+#include "engine/run/diagnostics.h"
+#include "engine/run/simulation.h"
+
+namespace chipdem {
+namespace {
+
+std::vector<std::int32_t> discsOutside(const ParticleArrays& p, const Domain& d) {
+  std::vector<std::int32_t> out;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.asleep[i] != kLeftDomain && !d.contains(p.x[i], p.y[i]))
+      out.push_back(static_cast<std::int32_t>(i));
+  return out;
+}
+
+}  // namespace
+
+long Simulation::applyOutflowBoundary() {
+  const long gone = takeOutDiscsOutside();
+  if (gone == 0) return 0;
+  rebuildPairs();
+  rebuildToolCandidates();
+  computeForcesInPlace();  // without the discs gone
+  return gone;
+}
+
+long Simulation::takeOutDiscsOutside() {
+  const OutflowBoundary& boundary = params_.outflow;
+  if (!boundary.enabled) return 0;
+  ParticleArrays& p = w_.particles;
+  const std::vector<std::int32_t> leaving = discsOutside(p, boundary.domain);
+  if (leaving.empty()) return 0;
+  for (const std::int32_t i : leaving) {
+    const double speed = std::hypot(p.vx[i], p.vy[i]);
+    if (speed > outflow_.fastest_speed) outflow_.fastest_speed = speed, outflow_.fastest_disc = i,
+                                        outflow_.fastest_step = steps_;
+    if (speed > boundary.speed_bound) {  // faster than bond release can throw it: numerical
+      std::ostringstream s;
+      s.precision(3);
+      s << describeEscape(p, i, boundary.domain) << ", above the bound of " << boundary.speed_bound
+        << " m/s for ejection by brittle failure: numerical, outside the stable region"
+           " (docs/accuracy.md)";
+      throw SimulationError(steps_, i, s.str());
+    }
+  }
+  // What the leaving discs carry out: the stored energy that goes with them (kinetic, and the
+  // bonds and contacts they are cut from), as the difference it makes to the stored total.
+  const double stored_before = energy().stored();
+  BondArrays& b = w_.bonds;
+  for (const std::int32_t i : leaving) {
+    if (!p.clamped[i]) {
+      outflow_.mass += p.mass[i];
+      outflow_.momentum_x += p.mass[i] * p.vx[i];
+      outflow_.momentum_y += p.mass[i] * p.vy[i];
+    }
+    ++outflow_.discs;
+    p.asleep[i] = kLeftDomain;
+    p.vx[i] = p.vy[i] = p.omega[i] = 0;
+    p.fx[i] = p.fy[i] = p.torque[i] = 0;
+    w_.tool.spring[i] = 0;
+    for (std::int32_t e = w_.bond_offset[i]; e < w_.bond_offset[i + 1]; ++e) {
+      const std::int32_t k = w_.bond_incidence[e] >> 1;
+      if (b.broken[k]) continue;
+      b.broken[k] = 1;
+      b.failure_mode[k] = static_cast<std::uint8_t>(FailureMode::Outflow);
+      b.broken_time[k] = time_;
+      b.force_x[k] = b.force_y[k] = b.torque_i[k] = b.torque_j[k] = 0;  // the gather reads them
+      b.dissipation_power[k] = 0;
+    }
+  }
+  outflow_.energy += stored_before - energy().stored();
+  buildActiveSets(w_, active_);
+  return static_cast<long>(leaving.size());
+}
+
+}  // namespace chipdem
