@@ -99,7 +99,7 @@ void printSummary(const RunOutcome& o) {
             << " s: " << s.particle_steps_per_s / 1e6 << " M particle-steps/s; energy balance error "
             << s.energy_balance_error << "\n"
             << (s.active_particle_steps < s.particles * s.steps
-                    ? "sleeping discs saved " +
+                    ? "sleeping discs and those gone through the outflow boundary saved " +
                           std::to_string(100.0 * (1.0 - double(s.active_particle_steps) / (double(s.particles) * s.steps))) +
                           " % of the particle-steps\n"
                     : std::string())
