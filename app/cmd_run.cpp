@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 
 #include <cstdlib>
@@ -98,6 +99,10 @@ void printSummary(const RunOutcome& o) {
             << s.particles << " particles x " << s.steps << " steps in " << s.wall_time_s
             << " s: " << s.particle_steps_per_s / 1e6 << " M particle-steps/s; energy balance error "
             << s.energy_balance_error << "\n"
+            << (s.max_threads > 1 ? "threads: " + std::to_string(s.max_threads) + " for " +
+                                        std::to_string(static_cast<int>(std::lround(100 * s.all_threads_step_share))) +
+                                        " % of the steps, 1 for the rest\n"
+                                  : std::string())
             << (s.active_particle_steps < s.particles * s.steps
                     ? "sleeping discs and those gone through the outflow boundary saved " +
                           std::to_string(100.0 * (1.0 - double(s.active_particle_steps) / (double(s.particles) * s.steps))) +

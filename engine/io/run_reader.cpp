@@ -428,6 +428,8 @@ std::optional<RunSummary> RunReader::readSummary() const {
   i("active_particle_steps", s.active_particle_steps);
   i("chip_particles", s.chip_particles);
   i("discs_outflow", s.discs_outflow);
+  i("max_threads", s.max_threads);
+  d("all_threads_step_share", s.all_threads_step_share);
   d("time_step_s", s.time_step_s);
   d("simulated_time_s", s.simulated_time_s);
   d("wall_time_s", s.wall_time_s);

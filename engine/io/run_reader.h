@@ -143,6 +143,8 @@ struct RunSummary {
   std::array<double, 2> outflow_momentum_N_s_per_mm{0, 0};
   double fastest_outflow_m_per_s = 0, outflow_speed_bound_m_per_s = 0;
   std::int64_t active_particle_steps = 0;  // 0 in files written before it existed
+  std::int64_t max_threads = 0;            // 0 in files written before it
+  double all_threads_step_share = 0;
   double time_step_s = 0, simulated_time_s = 0, wall_time_s = 0, particle_steps_per_s = 0;
   double energy_balance_error = 0, mass_scaling_factor = 0;
 };

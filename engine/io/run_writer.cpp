@@ -289,6 +289,8 @@ void RunWriter::writeSummary(const RunSummary& r) {
   writeAttribute(g, "energy_balance_error", r.energy_balance_error);
   writeAttribute(g, "mass_scaling_factor", r.mass_scaling_factor);
   writeAttribute(g, "chip_particles", r.chip_particles);
+  writeAttribute(g, "max_threads", r.max_threads);
+  writeAttribute(g, "all_threads_step_share", r.all_threads_step_share);
   writeAttribute(g, "discs_outflow", r.discs_outflow);
   writeAttribute(g, "outflow_mass_kg_per_mm", r.outflow_mass_kg_per_mm);
   writeAttribute(g, "outflow_momentum_N_s_per_mm",

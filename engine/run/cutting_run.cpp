@@ -16,6 +16,7 @@
 #include "engine/run/domain.h"
 #include "engine/run/parallel.h"
 #include "engine/run/progress.h"
+#include "engine/run/thread_tuner.h"
 
 namespace chipdem {
 namespace {
@@ -88,10 +89,16 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
   World& w = setup.world;
   const CuttingGeometry& g = setup.geometry;
   const double dt = setup.params.time_step;
+  // Results do not depend on the thread count, only the speed does: small scenes run on one
+  // thread, and by default the run times one thread against all of them as it goes.
   if (scene.numerics.threads > 0)
     omp_set_num_threads(scene.numerics.threads);
   else if (static_cast<long>(w.particles.size()) < kParallelMinParticles)
-    omp_set_num_threads(1);  // results do not depend on the thread count, only the speed does
+    omp_set_num_threads(1);
+  const int max_threads = omp_get_max_threads();
+  const bool tune_threads = scene.numerics.threads == 0 && max_threads > 1;
+  ThreadTuner tuner(tune_threads ? max_threads : 1);
+  int team = max_threads;
   {
     std::ostringstream s;
     s << w.particles.size() << " particles, " << w.bonds.size() << " bonds; critical step "
@@ -248,7 +255,9 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
                       "; continue with chipdem run --resume " + opt.out_dir;
         break;
       }
+      if (tune_threads && tuner.threads() != team) omp_set_num_threads(team = tuner.threads());
       sim.step();
+      if (tune_threads) tuner.stepDone(wallSince(wall_start));
       acc.add(w.tool.force_on_tool);
       if (sim.steps() % sample_steps == 0) sample(true);
       if (sim.steps() % frame_steps == 0) frame();
@@ -296,6 +305,9 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
   sum.wall_time_s = wall;
   sum.particle_steps_per_s = wall > 0 ? double(sum.particles) * sum.steps / wall : 0;
   sum.energy_balance_error = balance_error;
+  sum.max_threads = max_threads;
+  sum.all_threads_step_share = tune_threads ? tuner.allThreadsShare() : (max_threads > 1 ? 1.0 : 0.0);
+  if (tune_threads) omp_set_num_threads(max_threads);  // as the caller had it
   sum.mass_scaling_factor = scene.numerics.mass_scaling_factor;
   sum.chip_particles = chipParticles(w, g.workpiece_height);
   const OutflowAccount& outflow = sim.outflow();

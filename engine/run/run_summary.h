@@ -21,6 +21,9 @@ struct RunSummary {
   long active_particle_steps = 0;  // discs integrated, summed over the steps (sleep saves the rest)
   double time_step_s = 0, simulated_time_s = 0, wall_time_s = 0, particle_steps_per_s = 0;
   double energy_balance_error = 0, mass_scaling_factor = 1;
+  // Team size available, and the share of the steps run on all of it (engine/run/thread_tuner.h).
+  long max_threads = 1;
+  double all_threads_step_share = 0;
   long chip_particles = 0;
   // Through the outflow boundary (engine/run/outflow.h): what left, and at what speed.
   long discs_outflow = 0;
