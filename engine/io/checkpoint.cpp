@@ -56,9 +56,7 @@ void forEachArray(World& w, SimulationState& s, RunLoopState& r, F&& f) {
   f("bonds/peak_failure_index", b.peak_failure_index);
   f("bonds/softening_dissipated", b.softening_dissipated);
   f("bonds/force_x", b.force_x); f("bonds/force_y", b.force_y);
-  f("bonds/torque_i", b.torque_i); f("bonds/torque_j", b.torque_j);
   f("bonds/max_normal_stress", b.max_normal_stress);
-  f("bonds/dissipation_power", b.dissipation_power);
   PairList& c = w.pairs;
   f("pairs/i", c.i); f("pairs/j", c.j); f("pairs/bond", c.bond); f("pairs/spring", c.spring);
   f("pairs/offset", c.offset); f("pairs/incidence", c.incidence);

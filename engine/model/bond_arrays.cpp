@@ -24,8 +24,7 @@ std::size_t BondArrays::add(std::int32_t a, std::int32_t b, BondType t, double l
   broken.push_back(0);
   failure_mode.push_back(0);
   broken_time.push_back(std::numeric_limits<double>::quiet_NaN());
-  for (auto* v : {&peak_failure_index, &softening_dissipated, &force_x, &force_y, &torque_i, &torque_j, &max_normal_stress,
-                  &dissipation_power})
+  for (auto* v : {&peak_failure_index, &softening_dissipated, &force_x, &force_y, &max_normal_stress})
     v->push_back(0.0);
   return i.size() - 1;
 }

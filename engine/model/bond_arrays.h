@@ -52,11 +52,10 @@ struct BondArrays {
   // beyond it) and the energy the damage has dissipated, J.
   std::vector<double> peak_failure_index;
   std::vector<double> softening_dissipated;
-  // Written by the bond phase every step, read by the gather phase.
-  std::vector<double> force_x, force_y;  // force on j (i gets the opposite)
-  std::vector<double> torque_i, torque_j;
+  // Written by the bond phase every step (the forces and torques go straight into the discs'
+  // sums): the force on j (i gets the opposite) for the disc stress, and the frames' stress.
+  std::vector<double> force_x, force_y;
   std::vector<double> max_normal_stress;  // Pa, of the last evaluation
-  std::vector<double> dissipation_power;  // W, damping in the bond
 
   std::array<BeamSection, kBondTypeCount> sections;
   std::array<double, kBondTypeCount> damping_time_by_type{};

@@ -49,6 +49,7 @@ Simulation::Simulation(World& world, const SimulationParams& params)
   const std::size_t n = w_.particles.size();
   if (w_.bond_offset.size() != n + 1) w_.finaliseBonds();
   w_.tool.spring.assign(n, 0.0);
+  bond_dissipated_.assign(n, 0.0);
   sizeThreadScratch();
   disc_stress_ = discStressNeeded(w_);
   if (disc_stress_)
@@ -119,6 +120,7 @@ void Simulation::restoreState(const SimulationState& s) {
 void Simulation::sizeThreadScratch() {
   const std::size_t threads = static_cast<std::size_t>(omp_get_max_threads());
   if (broken_by_thread_.size() < threads) broken_by_thread_.resize(threads);
+  if (shared_by_thread_.size() < threads) shared_by_thread_.resize(threads);
   if (disp_by_thread_.size() < threads) disp_by_thread_.resize(threads);
   if (bad_by_thread_.size() < threads) bad_by_thread_.resize(threads);
   if (worst_by_thread_.size() < threads) worst_by_thread_.resize(threads);
@@ -150,6 +152,7 @@ void Simulation::step() {
           moveTool();
           updateNeighbourLists();
           addExternalWork();
+          addExternalLoadsToSums();
         }
       } catch (...) {
         failure = std::current_exception();
@@ -174,6 +177,7 @@ void Simulation::computeForces(bool kick) {
   sizeThreadScratch();
   for (auto& events : broken_by_thread_) events.clear();
   std::fill(worst_by_thread_.begin(), worst_by_thread_.end(), 0.0);
+  resetForceSums();
 #pragma omp parallel if (activeParticleCount() >= kParallelMinParticles)
   forcesInRegion(omp_get_thread_num(), omp_get_num_threads(), kick);
   finishForces();
@@ -229,6 +233,7 @@ void Simulation::driftChunk(int t, int threads) {
     p.vx[i] += p.fx[i] * p.inv_mass[i] * half;
     p.vy[i] += p.fy[i] * p.inv_mass[i] * half;
     p.omega[i] += p.torque[i] * p.inv_inertia[i] * half;
+    p.fx[i] = p.fy[i] = p.torque[i] = bond_dissipated_[i] = 0;  // this step's sums start here
     p.x[i] += p.vx[i] * dt;
     p.y[i] += p.vy[i] * dt;
     p.rotation[i] += p.omega[i] * dt;
@@ -351,11 +356,19 @@ void Simulation::rebuildToolCandidates() {
   // Particles leaving the list lose their tool history only once out of contact (see tool phase).
 }
 
+// Thread 0's bonds come first: no earlier thread reaches its discs.
 void Simulation::bondChunk(int t, int threads) {
-  const ParticleArrays& p = w_.particles;
+  if (t == 0) bondLoop<false>(t, threads);
+  else bondLoop<true>(t, threads);
+}
+
+template <bool kMayShare>
+void Simulation::bondLoop(int t, int threads) {
+  ParticleArrays& p = w_.particles;
   BondArrays& b = w_.bonds;
-  const long m = active_.all ? static_cast<long>(b.size()) : static_cast<long>(active_.bonds.size());
-  const double now = time_;
+  const bool partial = !active_.all;
+  const long m = partial ? static_cast<long>(active_.bonds.size()) : static_cast<long>(b.size());
+  const double now = time_, dt = params_.time_step;
   long lo, hi;
   chunkOf(m, t, threads, lo, hi);
   // Per bond type, hoisted out of the loop (the same bits as deriving them per bond).
@@ -365,69 +378,123 @@ void Simulation::bondChunk(int t, int threads) {
     constants[type] = BeamSectionConstants(b.sections[type]);
     softening_length[type] = effectiveSofteningLength(b.sections[type]);
   }
-  {
-    auto& events = broken_by_thread_[t];
-    for (long a = lo; a < hi; ++a) {
-      const long k = active_.all ? a : active_.bonds[a];
-      if (b.broken[k]) continue;
-      const std::int32_t i = b.i[k], j = b.j[k];
-      const BeamBondInput in{Vec2(p.x[j] - p.x[i], p.y[j] - p.y[i]),
-                             Vec2(p.vx[j] - p.vx[i], p.vy[j] - p.vy[i]),
-                             p.rotation[i],
-                             p.rotation[j],
-                             p.omega[i],
-                             p.omega[j],
-                             Vec2(b.rest_dir_x[k], b.rest_dir_y[k]),
-                             b.rest_length[k]};
-      const BeamSection& section = b.sections[b.type[k]];
-      const BeamSectionConstants& c = constants[b.type[k]];
-      const double kappa_f = ruptureIndex(softening_length[b.type[k]], b.rest_length[k]);
-      const double kappa_before = b.peak_failure_index[k];
-      const double damage_before = softeningDamage(kappa_before, kappa_f);
-      const double tau = b.damping_time_by_type[b.type[k]];
-      // Nearly every bond is undamaged: its forces without the energies, which only a bond
-      // that breaks or starts to soften needs (it evaluates them below, rarely).
-      const bool undamaged = damage_before == 0;
-      BeamBondResult r = undamaged ? evaluateUndamagedBeamBond(in, c, tau)
-                                   : evaluateBeamBond(in, c, tau, damage_before);
-      const auto energies = [&]() -> const BeamBondResult& {
-        if (undamaged) r = evaluateBeamBond(in, c, tau, damage_before);
-        return r;
-      };
-      const FailureIndex f = section.failure_rule == FailureRule::BondStress
-                                 ? failureIndex(r, section)
-                                 : hashinFailureIndex(bondFibrePlaneStress(p, i, j), r, section);
-      const FailureMode rupture = ruptureMode(f, kappa_f);
-      if (rupture != FailureMode::Intact) {
-        b.broken[k] = 1;
-        b.peak_failure_index[k] = std::max(kappa_before, f.value);
-        b.failure_mode[k] = static_cast<std::uint8_t>(rupture);
-        b.broken_time[k] = now;
-        b.force_x[k] = b.force_y[k] = b.torque_i[k] = b.torque_j[k] = 0;
-        b.dissipation_power[k] = 0;
-        // The compression part stays as crack-face contact energy (see World::crack_contact).
-        const double stretch = in.rel_position.norm() - in.rest_length;
-        const double kept = stretch < 0 ? normalSpringEnergy(-stretch, w_.crack_contact[b.type[k]]) : 0.0;
-        events.push_back({static_cast<std::int32_t>(k), energies().energy - kept});
-        continue;
-      }
-      if (f.value > kappa_before && f.value > 1) {
-        // Damage grows: the energy it takes out of the bond is dissipated by fracture.
-        const double damage = softeningDamage(f.value, kappa_f);
-        b.softening_dissipated[k] += (damage - damage_before) * energies().damageable_energy;
-        b.peak_failure_index[k] = f.value;
-        r = evaluateBeamBond(in, c, tau, damage);
-      } else if (f.value > kappa_before) {
-        b.peak_failure_index[k] = f.value;
-      }
-      b.force_x[k] = r.force_on_j.x();
-      b.force_y[k] = r.force_on_j.y();
-      b.torque_i[k] = r.torque_i;
-      b.torque_j[k] = r.torque_j;
-      b.max_normal_stress[k] = r.max_normal_stress;
-      b.dissipation_power[k] = r.dissipation_power;
+  auto& events = broken_by_thread_[t];
+  auto& shared = shared_by_thread_[t];
+  shared.clear();
+  // A disc's incidences are in bond order: it is shared when its first bond lies before this
+  // chunk's first one (an earlier thread may add to its sums).
+  const long first_bond = lo < hi ? (partial ? active_.bonds[lo] : lo) : 0;
+  const auto addTerms = [&](std::int32_t q, double fx, double fy, double torque, double dissipated) {
+    if (kMayShare && (w_.bond_incidence[w_.bond_offset[q]] >> 1) < first_bond) {
+      shared.push_back({q, fx, fy, torque, dissipated});
+      return;
     }
+    p.fx[q] += fx;
+    p.fy[q] += fy;
+    p.torque[q] += torque;
+    bond_dissipated_[q] += dissipated;
+  };
+  for (long a = lo; a < hi; ++a) {
+    const long k = partial ? active_.bonds[a] : a;
+    if (b.broken[k]) continue;
+    const std::int32_t i = b.i[k], j = b.j[k];
+    const BeamBondInput in{Vec2(p.x[j] - p.x[i], p.y[j] - p.y[i]),
+                           Vec2(p.vx[j] - p.vx[i], p.vy[j] - p.vy[i]),
+                           p.rotation[i],
+                           p.rotation[j],
+                           p.omega[i],
+                           p.omega[j],
+                           Vec2(b.rest_dir_x[k], b.rest_dir_y[k]),
+                           b.rest_length[k]};
+    const BeamSection& section = b.sections[b.type[k]];
+    const BeamSectionConstants& c = constants[b.type[k]];
+    const double kappa_f = ruptureIndex(softening_length[b.type[k]], b.rest_length[k]);
+    const double kappa_before = b.peak_failure_index[k];
+    const double damage_before = softeningDamage(kappa_before, kappa_f);
+    const double tau = b.damping_time_by_type[b.type[k]];
+    // Nearly every bond is undamaged: its forces without the energies, which only a bond
+    // that breaks or starts to soften needs (it evaluates them below, rarely).
+    const bool undamaged = damage_before == 0;
+    BeamBondResult r = undamaged ? evaluateUndamagedBeamBond(in, c, tau)
+                                 : evaluateBeamBond(in, c, tau, damage_before);
+    const auto energies = [&]() -> const BeamBondResult& {
+      if (undamaged) r = evaluateBeamBond(in, c, tau, damage_before);
+      return r;
+    };
+    const FailureIndex f = section.failure_rule == FailureRule::BondStress
+                               ? failureIndex(r, section)
+                               : hashinFailureIndex(bondFibrePlaneStress(p, i, j), r, section);
+    const FailureMode rupture = ruptureMode(f, kappa_f);
+    if (rupture != FailureMode::Intact) {
+      b.broken[k] = 1;
+      b.peak_failure_index[k] = std::max(kappa_before, f.value);
+      b.failure_mode[k] = static_cast<std::uint8_t>(rupture);
+      b.broken_time[k] = now;
+      b.force_x[k] = b.force_y[k] = 0;
+      // The compression part stays as crack-face contact energy (see World::crack_contact).
+      const double stretch = in.rel_position.norm() - in.rest_length;
+      const double kept = stretch < 0 ? normalSpringEnergy(-stretch, w_.crack_contact[b.type[k]]) : 0.0;
+      events.push_back({static_cast<std::int32_t>(k), energies().energy - kept});
+      continue;
+    }
+    if (f.value > kappa_before && f.value > 1) {
+      // Damage grows: the energy it takes out of the bond is dissipated by fracture.
+      const double damage = softeningDamage(f.value, kappa_f);
+      b.softening_dissipated[k] += (damage - damage_before) * energies().damageable_energy;
+      b.peak_failure_index[k] = f.value;
+      r = evaluateBeamBond(in, c, tau, damage);
+    } else if (f.value > kappa_before) {
+      b.peak_failure_index[k] = f.value;
+    }
+    b.force_x[k] = r.force_on_j.x();
+    b.force_y[k] = r.force_on_j.y();
+    b.max_normal_stress[k] = r.max_normal_stress;
+    // Next to a sleeping disc the awake one books the whole of the bond's dissipation, and
+    // the sleeping one's sums stay as they fell asleep.
+    const bool i_asleep = partial && p.asleep[i], j_asleep = partial && p.asleep[j];
+    if (!i_asleep)
+      addTerms(i, -r.force_on_j.x(), -r.force_on_j.y(), r.torque_i,
+               (j_asleep ? 1.0 : 0.5) * r.dissipation_power * dt);
+    if (!j_asleep)
+      addTerms(j, r.force_on_j.x(), r.force_on_j.y(), r.torque_j,
+               (i_asleep ? 1.0 : 0.5) * r.dissipation_power * dt);
   }
+}
+
+void Simulation::resetForceSums() {
+  ParticleArrays& p = w_.particles;
+  for (long a = 0; a < activeParticleCount(); ++a) {
+    const std::int32_t q = activeParticle(a);
+    p.fx[q] = p.fy[q] = p.torque[q] = bond_dissipated_[q] = 0;
+  }
+  addExternalLoadsToSums();
+}
+
+// Before the bond phase: the gather began each disc's sum with its external load.
+void Simulation::addExternalLoadsToSums() {
+  ParticleArrays& p = w_.particles;
+  for (const ParticleArrays::ExternalLoad& l : p.external_loads)
+    if (!p.asleep[l.disc]) {
+      p.fx[l.disc] = l.fx;
+      p.fy[l.disc] = l.fy;
+      p.torque[l.disc] = l.torque;
+    }
+}
+
+// The shared discs' terms, in thread order and each thread's in bond order, for the discs of
+// the gather chunk [lo, hi) (awake positions): after the bond phase's barrier.
+void Simulation::addSharedBondTerms(long lo, long hi) {
+  if (lo >= hi) return;
+  ParticleArrays& p = w_.particles;
+  const std::int32_t first = activeParticle(lo), last = activeParticle(hi - 1);
+  for (const auto& shared : shared_by_thread_)
+    for (const SharedBondTerm& s : shared)
+      if (s.disc >= first && s.disc <= last) {
+        p.fx[s.disc] += s.fx;
+        p.fy[s.disc] += s.fy;
+        p.torque[s.disc] += s.torque;
+        bond_dissipated_[s.disc] += s.dissipated;
+      }
 }
 
 // Sequential, after the force phases: broken bonds in bond order (released elastic energy goes
@@ -508,42 +575,23 @@ void Simulation::gatherAndKickChunk(int t, int threads, bool kick) {
 template <bool partial>
 void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
   ParticleArrays& p = w_.particles;
-  const BondArrays& b = w_.bonds;
   const PairList& c = w_.pairs;
   const ToolState& tool = w_.tool;
   const double dt = params_.time_step, damping = params_.global_damping, half = 0.5 * dt;
   long lo, hi;
   chunkOf(activeParticleCount(), t, threads, lo, hi);
-  // Next to a sleeping disc (`partial`) an awake one books the whole of a bond's or contact's
-  // dissipation (the sleeping end books nothing).
+  // Next to a sleeping disc (`partial`) an awake one books the whole of a contact's dissipation
+  // (the sleeping end books nothing).
   // The tool's candidates are ascending: walk them beside the chunk's discs.
   const std::vector<std::int32_t>& cand = tool.candidates;
   std::size_t next_cand =
       lo < hi ? std::lower_bound(cand.begin(), cand.end(), activeParticle(lo)) - cand.begin() : cand.size();
-  // The external loads are ascending too (usually none).
-  const auto& loads = p.external_loads;
-  auto next_load = lo < hi ? std::lower_bound(loads.begin(), loads.end(), activeParticle(lo),
-                                              [](const auto& l, std::int32_t i) { return l.disc < i; })
-                           : loads.end();
+  addSharedBondTerms(lo, hi);
   for (long a = lo; a < hi; ++a) {
     const long q = activeParticle(a);
-    double fx = 0, fy = 0, tq = 0;
-    while (next_load != loads.end() && next_load->disc < q) ++next_load;
-    if (next_load != loads.end() && next_load->disc == q) {
-      fx = next_load->fx;
-      fy = next_load->fy;
-      tq = next_load->torque;
-    }
-    double dissipated = 0, friction = 0;
-    for (std::int32_t e = w_.bond_offset[q]; e < w_.bond_offset[q + 1]; ++e) {
-      const std::int32_t k = w_.bond_incidence[e] >> 1;
-      const bool is_j = w_.bond_incidence[e] & 1;
-      fx += is_j ? b.force_x[k] : -b.force_x[k];
-      fy += is_j ? b.force_y[k] : -b.force_y[k];
-      tq += is_j ? b.torque_j[k] : b.torque_i[k];
-      const double share = (partial && p.asleep[is_j ? b.i[k] : b.j[k]]) ? 1.0 : 0.5;
-      dissipated += share * b.dissipation_power[k] * dt;
-    }
+    // The external load and the bonds' terms are in the sums already (bond phase).
+    double fx = p.fx[q], fy = p.fy[q], tq = p.torque[q];
+    double dissipated = bond_dissipated_[q], friction = 0;
     for (std::int32_t e = c.offset[q]; e < c.offset[q + 1]; ++e) {
       const std::int32_t o = c.incidence[e] >> 1;  // position among the touchable pairs
       const bool is_j = c.incidence[e] & 1;

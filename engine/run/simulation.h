@@ -76,6 +76,11 @@ class Simulation {
   void updateNeighbourLists();
   void addExternalWork();
   void bondChunk(int t, int threads);
+  template <bool kMayShare>
+  void bondLoop(int t, int threads);
+  void resetForceSums();       // the constructor's: zero sums, the external loads added
+  void addExternalLoadsToSums();
+  void addSharedBondTerms(long lo, long hi);  // into the gather chunk's discs
   void computeToolForces();
   void contactChunk(int t, int threads);
   void gatherAndKickChunk(int t, int threads, bool kick);
@@ -110,6 +115,16 @@ class Simulation {
     double released_energy;  // J
   };
   std::vector<std::vector<BreakRecord>> broken_by_thread_;
+  // The bond loop adds each bond's force, torques and damping straight into its discs' sums
+  // (p.fx, p.fy, p.torque, bond_dissipated_), in bond order: the order the gather summed them
+  // in. A disc that some earlier thread's bonds also reach is shared: its terms wait in the
+  // thread's list and the gather adds them in thread order, then bond order (the same order).
+  struct SharedBondTerm {
+    std::int32_t disc;
+    double fx, fy, torque, dissipated;  // N, N, N m, J
+  };
+  std::vector<std::vector<SharedBondTerm>> shared_by_thread_;
+  std::vector<double> bond_dissipated_;  // J per disc in this step, by the bonds (scratch)
   std::vector<double> disp_by_thread_, worst_by_thread_;  // per-thread maxima of the step
   std::vector<long> bad_by_thread_;
   double tool_worst_overlap_ = 0;
