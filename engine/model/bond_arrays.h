@@ -52,9 +52,8 @@ struct BondArrays {
   // beyond it) and the energy the damage has dissipated, J.
   std::vector<double> peak_failure_index;
   std::vector<double> softening_dissipated;
-  // Written by the bond phase every step (the forces and torques go straight into the discs'
-  // sums): the force on j (i gets the opposite) for the disc stress, and the frames' stress.
-  std::vector<double> force_x, force_y;
+  // Written by the bond phase every step for the frames (its forces, torques, damping and
+  // disc-stress terms go straight into the discs' sums).
   std::vector<double> max_normal_stress;  // Pa, of the last evaluation
 
   std::array<BeamSection, kBondTypeCount> sections;

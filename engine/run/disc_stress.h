@@ -24,9 +24,26 @@ bool discStressNeeded(const World& w);
 
 double discCellVolume(double radius, double thickness);
 
-// The stress of disc q from this step's bond outputs, touchable-pair outputs and (tool_candidate
-// >= 0: its index among the tool's candidates) the tool's force, at the current positions.
+// The stress of disc q with its bonds evaluated at the current state, this step's
+// touchable-pair outputs and (tool_candidate >= 0: its index among the tool's candidates) the
+// tool's force, at the current positions: the full tensor, for tests and diagnostics. The step
+// itself keeps only the fibre-plane traction, summed in the bond phase and the gather
+// (fibrePlaneTerm); its bonds saw the half-step velocities, so the two agree where the bonds'
+// damping is idle (at rest, or without damping).
 PlaneStress discStress(const World& w, std::int32_t q, long tool_candidate);
+
+// One force f acting at r from a disc's centre: its term of the fibre-plane traction times the
+// disc's volume, (e2.r)(e2.f) and (e2.r)(e1.f) (the part of r (x) f that inFibreFrame keeps).
+inline FibreFrameStress fibrePlaneTerm(Vec2 r, Vec2 f, Vec2 fibre) {
+  const double c = fibre.x(), n = fibre.y();  // e1 = (c, n), e2 = (-n, c)
+  const double r2 = c * r.y() - n * r.x();
+  return {r2 * (c * f.y() - n * f.x()), r2 * (c * f.x() + n * f.y())};
+}
+inline void addFibrePlaneTerm(FibreFrameStress& sum, Vec2 r, Vec2 f, Vec2 fibre) {
+  const FibreFrameStress t = fibrePlaneTerm(r, f, fibre);
+  sum.transverse += t.transverse;
+  sum.shear += t.shear;
+}
 
 // The traction a stress-based rule reads for the bond (i, j): the mean of its free discs'
 // tractions on the fibre-parallel plane (the mean of the stresses, rotated: the rotation is

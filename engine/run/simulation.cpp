@@ -52,9 +52,12 @@ Simulation::Simulation(World& world, const SimulationParams& params)
   bond_dissipated_.assign(n, 0.0);
   sizeThreadScratch();
   disc_stress_ = discStressNeeded(w_);
-  if (disc_stress_)
+  if (disc_stress_) {
     for (auto* a : {&w_.particles.fibre_plane_normal_stress, &w_.particles.fibre_plane_shear_stress})
       a->resize(n, 0.0);
+    bond_stress_transverse_.assign(n, 0.0);
+    bond_stress_shear_.assign(n, 0.0);
+  }
   sleep_ = SleepController(w_, params_.sleep, params_.time_step);
   buildActiveSets(w_, active_);
   rebuildPairs();
@@ -198,27 +201,6 @@ void Simulation::forcesInRegion(int t, int threads, bool kick) {
   contactChunk(t, threads);
 #pragma omp barrier
   gatherAndKickChunk(t, threads, kick);
-  if (disc_stress_) discStressChunk(t, threads);  // read by the next step's bond phase
-}
-
-// After this step's forces, per disc: no barrier, the next reader (the bond phase) comes after
-// the next step's drift barrier. Sleeping discs keep the stress they fell asleep with.
-void Simulation::discStressChunk(int t, int threads) {
-  ParticleArrays& p = w_.particles;
-  const std::vector<std::int32_t>& cand = w_.tool.candidates;
-  long lo, hi;
-  chunkOf(activeParticleCount(), t, threads, lo, hi);
-  std::size_t next_cand =
-      lo < hi ? std::lower_bound(cand.begin(), cand.end(), activeParticle(lo)) - cand.begin() : cand.size();
-  for (long a = lo; a < hi; ++a) {
-    const std::int32_t q = activeParticle(a);
-    while (next_cand < cand.size() && cand[next_cand] < q) ++next_cand;
-    const bool at_tool = next_cand < cand.size() && cand[next_cand] == q;
-    const FibreFrameStress s =
-        inFibreFrame(discStress(w_, q, at_tool ? static_cast<long>(next_cand) : -1), w_.fibre_direction);
-    p.fibre_plane_normal_stress[q] = s.transverse;
-    p.fibre_plane_shear_stress[q] = s.shear;
-  }
 }
 
 void Simulation::driftChunk(int t, int threads) {
@@ -358,11 +340,16 @@ void Simulation::rebuildToolCandidates() {
 
 // Thread 0's bonds come first: no earlier thread reaches its discs.
 void Simulation::bondChunk(int t, int threads) {
-  if (t == 0) bondLoop<false>(t, threads);
-  else bondLoop<true>(t, threads);
+  if (disc_stress_) {
+    if (t == 0) bondLoop<false, true>(t, threads);
+    else bondLoop<true, true>(t, threads);
+  } else {
+    if (t == 0) bondLoop<false, false>(t, threads);
+    else bondLoop<true, false>(t, threads);
+  }
 }
 
-template <bool kMayShare>
+template <bool kMayShare, bool kStress>
 void Simulation::bondLoop(int t, int threads) {
   ParticleArrays& p = w_.particles;
   BondArrays& b = w_.bonds;
@@ -384,15 +371,20 @@ void Simulation::bondLoop(int t, int threads) {
   // A disc's incidences are in bond order: it is shared when its first bond lies before this
   // chunk's first one (an earlier thread may add to its sums).
   const long first_bond = lo < hi ? (partial ? active_.bonds[lo] : lo) : 0;
-  const auto addTerms = [&](std::int32_t q, double fx, double fy, double torque, double dissipated) {
+  const auto addTerms = [&](std::int32_t q, double fx, double fy, double torque, double dissipated,
+                            const FibreFrameStress& stress) {
     if (kMayShare && (w_.bond_incidence[w_.bond_offset[q]] >> 1) < first_bond) {
-      shared.push_back({q, fx, fy, torque, dissipated});
+      shared.push_back({q, fx, fy, torque, dissipated, stress.transverse, stress.shear});
       return;
     }
     p.fx[q] += fx;
     p.fy[q] += fy;
     p.torque[q] += torque;
     bond_dissipated_[q] += dissipated;
+    if (kStress) {
+      bond_stress_transverse_[q] += stress.transverse;
+      bond_stress_shear_[q] += stress.shear;
+    }
   };
   for (long a = lo; a < hi; ++a) {
     const long k = partial ? active_.bonds[a] : a;
@@ -430,7 +422,6 @@ void Simulation::bondLoop(int t, int threads) {
       b.peak_failure_index[k] = std::max(kappa_before, f.value);
       b.failure_mode[k] = static_cast<std::uint8_t>(rupture);
       b.broken_time[k] = now;
-      b.force_x[k] = b.force_y[k] = 0;
       // The compression part stays as crack-face contact energy (see World::crack_contact).
       const double stretch = in.rel_position.norm() - in.rest_length;
       const double kept = stretch < 0 ? normalSpringEnergy(-stretch, w_.crack_contact[b.type[k]]) : 0.0;
@@ -446,18 +437,20 @@ void Simulation::bondLoop(int t, int threads) {
     } else if (f.value > kappa_before) {
       b.peak_failure_index[k] = f.value;
     }
-    b.force_x[k] = r.force_on_j.x();
-    b.force_y[k] = r.force_on_j.y();
     b.max_normal_stress[k] = r.max_normal_stress;
+    // The bond acts at its midpoint: from either end r (x) f = -(x_j - x_i)/2 (x) f_j.
+    const FibreFrameStress stress =
+        kStress ? fibrePlaneTerm(-0.5 * in.rel_position, r.force_on_j, w_.fibre_direction)
+                : FibreFrameStress{0, 0};
     // Next to a sleeping disc the awake one books the whole of the bond's dissipation, and
     // the sleeping one's sums stay as they fell asleep.
     const bool i_asleep = partial && p.asleep[i], j_asleep = partial && p.asleep[j];
     if (!i_asleep)
       addTerms(i, -r.force_on_j.x(), -r.force_on_j.y(), r.torque_i,
-               (j_asleep ? 1.0 : 0.5) * r.dissipation_power * dt);
+               (j_asleep ? 1.0 : 0.5) * r.dissipation_power * dt, stress);
     if (!j_asleep)
       addTerms(j, r.force_on_j.x(), r.force_on_j.y(), r.torque_j,
-               (i_asleep ? 1.0 : 0.5) * r.dissipation_power * dt);
+               (i_asleep ? 1.0 : 0.5) * r.dissipation_power * dt, stress);
   }
 }
 
@@ -494,6 +487,10 @@ void Simulation::addSharedBondTerms(long lo, long hi) {
         p.fy[s.disc] += s.fy;
         p.torque[s.disc] += s.torque;
         bond_dissipated_[s.disc] += s.dissipated;
+        if (disc_stress_) {
+          bond_stress_transverse_[s.disc] += s.stress_transverse;
+          bond_stress_shear_[s.disc] += s.stress_shear;
+        }
       }
 }
 
@@ -568,11 +565,16 @@ void Simulation::contactChunk(int t, int threads) {
 
 void Simulation::gatherAndKickChunk(int t, int threads, bool kick) {
   // Compiled twice: without sleeping discs the loop has no test for them.
-  if (active_.all) gatherAndKickLoop<false>(t, threads, kick);
-  else gatherAndKickLoop<true>(t, threads, kick);
+  if (disc_stress_) {
+    if (active_.all) gatherAndKickLoop<false, true>(t, threads, kick);
+    else gatherAndKickLoop<true, true>(t, threads, kick);
+  } else {
+    if (active_.all) gatherAndKickLoop<false, false>(t, threads, kick);
+    else gatherAndKickLoop<true, false>(t, threads, kick);
+  }
 }
 
-template <bool partial>
+template <bool partial, bool kStress>
 void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
   ParticleArrays& p = w_.particles;
   const PairList& c = w_.pairs;
@@ -592,6 +594,13 @@ void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
     // The external load and the bonds' terms are in the sums already (bond phase).
     double fx = p.fx[q], fy = p.fy[q], tq = p.torque[q];
     double dissipated = bond_dissipated_[q], friction = 0;
+    // Only kStress: the disc stress (disc_stress.h) from the bonds' terms, the contacts' and
+    // the tool's, read by the next step's bond phase. Sleeping discs keep theirs.
+    FibreFrameStress stress{0, 0};
+    if (kStress) {
+      stress = {bond_stress_transverse_[q], bond_stress_shear_[q]};
+      bond_stress_transverse_[q] = bond_stress_shear_[q] = 0;
+    }
     for (std::int32_t e = c.offset[q]; e < c.offset[q + 1]; ++e) {
       const std::int32_t o = c.incidence[e] >> 1;  // position among the touchable pairs
       const bool is_j = c.incidence[e] & 1;
@@ -602,6 +611,17 @@ void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
           (partial && p.asleep[is_j ? c.i[c.touchable[o]] : c.j[c.touchable[o]]]) ? 1.0 : 0.5;
       dissipated += share * c.damping_power[o] * dt;
       friction += share * c.friction_work[o];
+      if (kStress && (c.force_x[o] != 0 || c.force_y[o] != 0)) {
+        // A contact acts mid-overlap, at arm_i along n from i and arm_j against n from j:
+        // both ends give -arm n (x) f_j.
+        const std::int32_t k = c.touchable[o], i = c.i[k], j = c.j[k];
+        const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
+        const double dist = std::sqrt(dx * dx + dy * dy);
+        const double overlap = p.radius[i] + p.radius[j] - dist;
+        const double arm = (is_j ? p.radius[j] : p.radius[i]) - 0.5 * overlap;
+        addFibrePlaneTerm(stress, Vec2(-arm * dx / dist, -arm * dy / dist),
+                          Vec2(c.force_x[o], c.force_y[o]), w_.fibre_direction);
+      }
     }
     if (damping > 0 && !p.clamped[q]) {
       const double inertia = 0.5 * p.mass[q] * p.radius[q] * p.radius[q];
@@ -618,6 +638,10 @@ void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
         fx += tool.candidate_fx[next_cand];
         fy += tool.candidate_fy[next_cand];
         tq += tool.candidate_torque[next_cand];
+        if (kStress)
+          addFibrePlaneTerm(stress, Vec2(tool.candidate_lever_x[next_cand], tool.candidate_lever_y[next_cand]),
+                            Vec2(tool.candidate_fx[next_cand], tool.candidate_fy[next_cand]),
+                            w_.fibre_direction);
       }
       ++next_cand;
     }
@@ -626,6 +650,11 @@ void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
     p.torque[q] = tq;
     p.damping_dissipated[q] += dissipated;
     p.friction_dissipated[q] += friction;
+    if (kStress) {
+      const double inv_volume = 1 / discCellVolume(p.radius[q], w_.thickness);
+      p.fibre_plane_normal_stress[q] = stress.transverse * inv_volume;
+      p.fibre_plane_shear_stress[q] = stress.shear * inv_volume;
+    }
     if (kick) {
       p.vx[q] += fx * p.inv_mass[q] * half;
       p.vy[q] += fy * p.inv_mass[q] * half;

@@ -76,7 +76,7 @@ class Simulation {
   void updateNeighbourLists();
   void addExternalWork();
   void bondChunk(int t, int threads);
-  template <bool kMayShare>
+  template <bool kMayShare, bool kStress>
   void bondLoop(int t, int threads);
   void resetForceSums();       // the constructor's: zero sums, the external loads added
   void addExternalLoadsToSums();
@@ -84,10 +84,9 @@ class Simulation {
   void computeToolForces();
   void contactChunk(int t, int threads);
   void gatherAndKickChunk(int t, int threads, bool kick);
-  template <bool partial>
+  template <bool partial, bool kStress>
   void gatherAndKickLoop(int t, int threads, bool kick);
   void forcesInRegion(int t, int threads, bool kick);
-  void discStressChunk(int t, int threads);  // only when disc_stress_
   void finishForces();
   void checkInvariants();
   void computeForces(bool kick);  // with a parallel region of its own (the constructor's call)
@@ -122,9 +121,13 @@ class Simulation {
   struct SharedBondTerm {
     std::int32_t disc;
     double fx, fy, torque, dissipated;  // N, N, N m, J
+    double stress_transverse, stress_shear;  // N m: the bond's term of the disc stress (x V)
   };
   std::vector<std::vector<SharedBondTerm>> shared_by_thread_;
   std::vector<double> bond_dissipated_;  // J per disc in this step, by the bonds (scratch)
+  // The bonds' terms of each disc's fibre-plane traction times its volume, N m (only when
+  // disc_stress_); the gather adds the contacts' and the tool's, divides and zeroes them.
+  std::vector<double> bond_stress_transverse_, bond_stress_shear_;
   std::vector<double> disp_by_thread_, worst_by_thread_;  // per-thread maxima of the step
   std::vector<long> bad_by_thread_;
   double tool_worst_overlap_ = 0;

@@ -30,7 +30,8 @@ struct PrescribedPair {
   World world;
   SimulationParams params;
   double stretch() const { return world.particles.x[1] - world.particles.x[0] - kFibreDisc; }
-  double axialForce() const { return -world.bonds.force_x[0]; }  // tension positive
+  // Tension positive; the bond is the second disc's only interaction while it holds.
+  double axialForce() const { return -world.particles.fx[1]; }
 };
 
 inline PrescribedPair prescribed(const BeamSection& s, Vec2 velocity_of_j) {

@@ -140,6 +140,20 @@ TEST(DiscStress, NotComputedWithoutAStressRule) {
   for (double s : L.world.particles.fibre_plane_normal_stress) ASSERT_EQ(s, 0);
 }
 
+TEST(DiscStress, OneForcesTermIsItsTensorInTheFibreFrame) {
+  // The step sums each force's fibre-plane term: the rotation of r (x) f, for any fibre angle.
+  const Vec2 r(0.3e-6, -1.1e-6), f(2.5e-3, 0.7e-3);
+  for (double deg : {0.0, 30.0, 45.0, 90.0, 135.0}) {
+    const Vec2 fibre(std::cos(deg * M_PI / 180), std::sin(deg * M_PI / 180));
+    const FibreFrameStress expected =
+        inFibreFrame({r.x() * f.x(), r.y() * f.y(), r.x() * f.y(), r.y() * f.x()}, fibre);
+    const FibreFrameStress term = fibrePlaneTerm(r, f, fibre);
+    const double scale = r.norm() * f.norm();
+    EXPECT_NEAR(term.transverse, expected.transverse, 1e-15 * scale) << deg;
+    EXPECT_NEAR(term.shear, expected.shear, 1e-15 * scale) << deg;
+  }
+}
+
 TEST(HashinMatrix, IndexIsOneAtEitherStrength) {
   EXPECT_DOUBLE_EQ(hashinMatrixIndex({76e6, 0}, 76e6, 85e6), 1);
   EXPECT_DOUBLE_EQ(hashinMatrixIndex({0, -85e6}, 76e6, 85e6), 1);
