@@ -55,7 +55,6 @@ void forEachArray(World& w, SimulationState& s, RunLoopState& r, F&& f) {
   f("bonds/broken_time", b.broken_time);
   f("bonds/peak_failure_index", b.peak_failure_index);
   f("bonds/softening_dissipated", b.softening_dissipated);
-  f("bonds/max_normal_stress", b.max_normal_stress);
   PairList& c = w.pairs;
   f("pairs/i", c.i); f("pairs/j", c.j); f("pairs/bond", c.bond); f("pairs/spring", c.spring);
   f("pairs/offset", c.offset); f("pairs/incidence", c.incidence);

@@ -6,6 +6,8 @@
 #include <iomanip>
 #include <utility>
 
+#include "engine/run/bond_state.h"
+
 namespace chipdem {
 
 using h5::Handle;
@@ -214,7 +216,8 @@ void RunWriter::writeFrame(const World& w, double time_s, long step, double cut_
     double s = 0;
     for (std::int32_t e = w.bond_offset[i]; e < w.bond_offset[i + 1]; ++e) {
       const std::int32_t b = w.bond_incidence[e] >> 1;
-      if (!w.bonds.broken[b]) s = std::max(s, w.bonds.max_normal_stress[b]);
+      // The bond phase's value of the last step (bond_state.h): not stored per bond.
+      if (!w.bonds.broken[b]) s = std::max(s, evaluateBond(w, b).max_normal_stress);
     }
     stress[i] = static_cast<float>(s * 1e-6);
   }

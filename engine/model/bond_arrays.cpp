@@ -24,7 +24,7 @@ std::size_t BondArrays::add(std::int32_t a, std::int32_t b, BondType t, double l
   broken.push_back(0);
   failure_mode.push_back(0);
   broken_time.push_back(std::numeric_limits<double>::quiet_NaN());
-  for (auto* v : {&peak_failure_index, &softening_dissipated, &max_normal_stress})
+  for (auto* v : {&peak_failure_index, &softening_dissipated})
     v->push_back(0.0);
   return i.size() - 1;
 }

@@ -52,9 +52,9 @@ struct BondArrays {
   // beyond it) and the energy the damage has dissipated, J.
   std::vector<double> peak_failure_index;
   std::vector<double> softening_dissipated;
-  // Written by the bond phase every step for the frames (its forces, torques, damping and
-  // disc-stress terms go straight into the discs' sums).
-  std::vector<double> max_normal_stress;  // Pa, of the last evaluation
+  // Nothing per bond is written for the rest of the step: the bond phase adds its forces,
+  // torques, damping and disc-stress terms straight into the discs' sums, and the frames
+  // evaluate the bond stress again (engine/run/bond_state.h).
 
   std::array<BeamSection, kBondTypeCount> sections;
   std::array<double, kBondTypeCount> damping_time_by_type{};

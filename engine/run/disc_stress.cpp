@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "engine/run/bond_state.h"
+
 namespace chipdem {
 
 bool discStressNeeded(const World& w) {
@@ -30,15 +32,8 @@ PlaneStress discStress(const World& w, std::int32_t q, long tool_candidate) {
     const std::int32_t k = w.bond_incidence[e] >> 1;
     if (b.broken[k]) continue;
     const std::int32_t i = b.i[k], j = b.j[k];
-    const BeamBondInput in{Vec2(p.x[j] - p.x[i], p.y[j] - p.y[i]),
-                           Vec2(p.vx[j] - p.vx[i], p.vy[j] - p.vy[i]),
-                           p.rotation[i], p.rotation[j], p.omega[i], p.omega[j],
-                           Vec2(b.rest_dir_x[k], b.rest_dir_y[k]), b.rest_length[k]};
-    const BeamSection& section = b.sections[b.type[k]];
-    const double damage =
-        softeningDamage(b.peak_failure_index[k], ruptureIndex(section, b.rest_length[k]));
-    const Vec2 f = evaluateBeamBond(in, section, b.damping_time_by_type[b.type[k]], damage).force_on_j;
-    add(-0.5 * in.rel_position.x(), -0.5 * in.rel_position.y(), f.x(), f.y());
+    const Vec2 f = evaluateBond(w, k).force_on_j;
+    add(-0.5 * (p.x[j] - p.x[i]), -0.5 * (p.y[j] - p.y[i]), f.x(), f.y());
   }
   // A contact acts mid-overlap, at arm_i along n from i and arm_j against n from j: both ends
   // give -arm n (x) f_j.

@@ -16,6 +16,7 @@
 #include "engine/laws/bond_softening.h"
 #include "engine/laws/hashin_failure.h"
 #include "engine/run/diagnostics.h"
+#include "engine/run/bond_state.h"
 #include "engine/run/disc_stress.h"
 #include "engine/run/parallel.h"
 
@@ -437,7 +438,6 @@ void Simulation::bondLoop(int t, int threads) {
     } else if (f.value > kappa_before) {
       b.peak_failure_index[k] = f.value;
     }
-    b.max_normal_stress[k] = r.max_normal_stress;
     // The bond acts at its midpoint: from either end r (x) f = -(x_j - x_i)/2 (x) f_j.
     const FibreFrameStress stress =
         kStress ? fibrePlaneTerm(-0.5 * in.rel_position, r.force_on_j, w_.fibre_direction)
@@ -769,14 +769,8 @@ EnergySnapshot Simulation::energy() const {
   for (std::size_t k = 0; k < b.size(); ++k) {
     e.fracture_dissipated += b.softening_dissipated[k];
     if (b.broken[k]) continue;
-    const auto i = b.i[k], j = b.j[k];
-    const BeamBondInput in{Vec2(p.x[j] - p.x[i], p.y[j] - p.y[i]), Vec2::Zero(), p.rotation[i],
-                           p.rotation[j], 0, 0, Vec2(b.rest_dir_x[k], b.rest_dir_y[k]),
-                           b.rest_length[k]};
-    const BeamSection& section = b.sections[b.type[k]];
-    const double damage =
-        softeningDamage(b.peak_failure_index[k], ruptureIndex(section, b.rest_length[k]));
-    e.bond += evaluateBeamBond(in, section, 0, damage).energy;
+    const auto bond = static_cast<std::int32_t>(k);
+    e.bond += evaluateBeamBond(bondInput(w_, bond), b.sections[b.type[k]], 0, bondDamage(b, bond)).energy;
   }
   const PairList& c = w_.pairs;
   for (std::size_t k = 0; k < c.size(); ++k) {
