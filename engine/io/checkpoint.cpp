@@ -51,8 +51,8 @@ void forEachArray(World& w, SimulationState& s, RunLoopState& r, F&& f) {
   f("particles/fibre_plane_normal_stress", p.fibre_plane_normal_stress);
   f("particles/fibre_plane_shear_stress", p.fibre_plane_shear_stress);
   BondArrays& b = w.bonds;
-  f("bonds/broken", b.broken); f("bonds/failure_mode", b.failure_mode);
-  f("bonds/broken_time", b.broken_time);
+  f("bonds/broken", b.broken);
+  f("failures/bond", b.failed_bond); f("failures/mode", b.failed_mode); f("failures/time", b.failed_time);
   f("bonds/peak_failure_index", b.peak_failure_index);
   f("bonds/softening_dissipated", b.softening_dissipated);
   PairList& c = w.pairs;
@@ -284,6 +284,11 @@ void readCheckpointState(const std::string& path, World& w, SimulationState& s,
   if (c.j.size() != c.i.size() || c.bond.size() != c.i.size() || c.spring.size() != c.i.size() ||
       c.offset.size() != n + 1 || c.incidence.size() > 2 * c.i.size())
     bad(path, "inconsistent pair list");
+  const BondArrays& b = w.bonds;
+  if (b.failed_mode.size() != b.failed_bond.size() || b.failed_time.size() != b.failed_bond.size())
+    bad(path, "inconsistent failure list");
+  for (const auto k : b.failed_bond)
+    if (k < 0 || static_cast<std::size_t>(k) >= m || !b.broken[k]) bad(path, "failed bond out of range or intact");
   const auto& ct = w.tool.contour;
   if (ct.tangential_impulse.size() != ct.normal_impulse.size() ||
       ct.friction_work.size() != ct.normal_impulse.size())

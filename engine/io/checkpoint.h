@@ -14,7 +14,8 @@
 namespace chipdem {
 
 inline constexpr long kCheckpointFormatVersion = 4;  // 2: sleep flags, active particle-steps; 3: disc stress;
-// 4: no per-bond outputs of the bond phase (it adds them to the discs' sums)
+// 4: no per-bond outputs of the bond phase (it adds them to the discs' sums), the failures
+// (bond, mode, time) as a list
 
 // A checkpoint that cannot be used: missing, truncated, corrupted, from another scene or
 // another version. The message names the file.

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <utility>
 
 #include "engine/run/bond_state.h"
@@ -241,8 +242,15 @@ void RunWriter::writeBonds(const BondArrays& b) {
   h5::writeDataset(g, "i", b.i);
   h5::writeDataset(g, "j", b.j);
   h5::writeDataset(g, "type", b.type);
-  h5::writeDataset(g, "broken_time_s", b.broken_time);
-  h5::writeDataset(g, "failure_mode", b.failure_mode);
+  // Per bond, from the failures: NaN and 0 (intact) for the bonds that hold.
+  std::vector<double> broken_time(b.size(), std::numeric_limits<double>::quiet_NaN());
+  std::vector<std::uint8_t> mode(b.size(), 0);
+  for (std::size_t e = 0; e < b.failed_bond.size(); ++e) {
+    broken_time[b.failed_bond[e]] = b.failed_time[e];
+    mode[b.failed_bond[e]] = b.failed_mode[e];
+  }
+  h5::writeDataset(g, "broken_time_s", broken_time);
+  h5::writeDataset(g, "failure_mode", mode);
 }
 
 void RunWriter::writeContour(const ContourAccumulator& c, double duration_s, double thickness_m) {

@@ -1,5 +1,6 @@
 #include "engine/model/bond_arrays.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace chipdem {
@@ -22,11 +23,32 @@ std::size_t BondArrays::add(std::int32_t a, std::int32_t b, BondType t, double l
   rest_dir_x.push_back(dir_x);
   rest_dir_y.push_back(dir_y);
   broken.push_back(0);
-  failure_mode.push_back(0);
-  broken_time.push_back(std::numeric_limits<double>::quiet_NaN());
   for (auto* v : {&peak_failure_index, &softening_dissipated})
     v->push_back(0.0);
   return i.size() - 1;
+}
+
+namespace {
+long failureOf(const std::vector<std::int32_t>& failed, std::size_t k) {
+  const auto at = std::find(failed.begin(), failed.end(), static_cast<std::int32_t>(k));
+  return at == failed.end() ? -1 : at - failed.begin();
+}
+}  // namespace
+
+FailureMode BondArrays::failureMode(std::size_t k) const {
+  const long e = failureOf(failed_bond, k);
+  return e < 0 ? FailureMode::Intact : static_cast<FailureMode>(failed_mode[e]);
+}
+
+double BondArrays::brokenTime(std::size_t k) const {
+  const long e = failureOf(failed_bond, k);
+  return e < 0 ? std::numeric_limits<double>::quiet_NaN() : failed_time[e];
+}
+
+void BondArrays::addFailure(std::int32_t k, FailureMode mode, double time) {
+  failed_bond.push_back(k);
+  failed_mode.push_back(static_cast<std::uint8_t>(mode));
+  failed_time.push_back(time);
 }
 
 }  // namespace chipdem

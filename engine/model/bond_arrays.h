@@ -46,8 +46,11 @@ struct BondArrays {
   std::vector<double> rest_length;      // m
   std::vector<double> rest_dir_x, rest_dir_y;  // unit vector i -> j at t = 0
   std::vector<std::uint8_t> broken;     // 1 once failed (irreversible)
-  std::vector<std::uint8_t> failure_mode;
-  std::vector<double> broken_time;      // s, NaN while intact
+  // The failures in the order they happened (by step, then by bond): few bonds break, so the
+  // mode and time are kept per failure, not per bond.
+  std::vector<std::int32_t> failed_bond;
+  std::vector<std::uint8_t> failed_mode;  // FailureMode
+  std::vector<double> failed_time;        // s
   // Softening: the largest failure index reached so far (1 = strength reached; damage grows
   // beyond it) and the energy the damage has dissipated, J.
   std::vector<double> peak_failure_index;
@@ -60,6 +63,10 @@ struct BondArrays {
   std::array<double, kBondTypeCount> damping_time_by_type{};
 
   std::size_t size() const { return i.size(); }
+  // Bond k's failure: Intact and NaN while it holds (a search of the failures: not for loops).
+  FailureMode failureMode(std::size_t k) const;
+  double brokenTime(std::size_t k) const;
+  void addFailure(std::int32_t k, FailureMode mode, double time);
   std::size_t add(std::int32_t a, std::int32_t b, BondType t, double length, double dir_x,
                   double dir_y);
 };

@@ -36,18 +36,17 @@ struct SampleAccumulator {
 };
 
 void countBroken(const BondArrays& b, RunSummary& s) {
-  for (std::size_t k = 0; k < b.size(); ++k) {
-    if (!b.broken[k]) continue;
+  for (std::size_t e = 0; e < b.failed_bond.size(); ++e) {
     ++s.bonds_broken;
-    switch (static_cast<BondType>(b.type[k])) {
+    switch (static_cast<BondType>(b.type[b.failed_bond[e]])) {
       case BondType::Fibre: ++s.bonds_broken_fibre; break;
       case BondType::Matrix: ++s.bonds_broken_matrix; break;
       case BondType::Interface: ++s.bonds_broken_interface; break;
     }
-    if (b.failure_mode[k] == static_cast<std::uint8_t>(FailureMode::Tensile)) ++s.bonds_broken_tensile;
-    if (b.failure_mode[k] == static_cast<std::uint8_t>(FailureMode::Shear)) ++s.bonds_broken_shear;
-    if (b.failure_mode[k] == static_cast<std::uint8_t>(FailureMode::Compressive))
-      ++s.bonds_broken_compressive;
+    const auto mode = static_cast<FailureMode>(b.failed_mode[e]);
+    if (mode == FailureMode::Tensile) ++s.bonds_broken_tensile;
+    if (mode == FailureMode::Shear) ++s.bonds_broken_shear;
+    if (mode == FailureMode::Compressive) ++s.bonds_broken_compressive;
   }
 }
 

@@ -421,12 +421,10 @@ void Simulation::bondLoop(int t, int threads) {
     if (rupture != FailureMode::Intact) {
       b.broken[k] = 1;
       b.peak_failure_index[k] = std::max(kappa_before, f.value);
-      b.failure_mode[k] = static_cast<std::uint8_t>(rupture);
-      b.broken_time[k] = now;
       // The compression part stays as crack-face contact energy (see World::crack_contact).
       const double stretch = in.rel_position.norm() - in.rest_length;
       const double kept = stretch < 0 ? normalSpringEnergy(-stretch, w_.crack_contact[b.type[k]]) : 0.0;
-      events.push_back({static_cast<std::int32_t>(k), energies().energy - kept});
+      events.push_back({static_cast<std::int32_t>(k), energies().energy - kept, rupture});
       continue;
     }
     if (f.value > kappa_before && f.value > 1) {
@@ -497,11 +495,12 @@ void Simulation::addSharedBondTerms(long lo, long hi) {
 // Sequential, after the force phases: broken bonds in bond order (released elastic energy goes
 // to fracture, counts per particle), and the largest overlap of the step.
 void Simulation::finishForces() {
-  const BondArrays& b = w_.bonds;
+  BondArrays& b = w_.bonds;
   const double now = time_;
   last_broken_.clear();
   for (auto& events : broken_by_thread_)
     for (const BreakRecord& e : events) {
+      b.addFailure(e.bond, e.mode, now);
       fracture_dissipated_ += e.released_energy;
       ++w_.particles.bonds_broken[b.i[e.bond]];
       ++w_.particles.bonds_broken[b.j[e.bond]];

@@ -112,6 +112,7 @@ class Simulation {
   struct BreakRecord {
     std::int32_t bond;
     double released_energy;  // J
+    FailureMode mode;
   };
   std::vector<std::vector<BreakRecord>> broken_by_thread_;
   // The bond loop adds each bond's force, torques and damping straight into its discs' sums

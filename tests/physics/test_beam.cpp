@@ -86,7 +86,7 @@ TEST(BeamBond, EnergyGradientGivesForces) {
 double breakTime(PrescribedPair& p, int max_steps) {
   Simulation sim(p.world, p.params);
   for (int k = 0; k < max_steps && !p.world.bonds.broken[0]; ++k) sim.step();
-  return p.world.bonds.broken_time[0];
+  return p.world.bonds.brokenTime(0);
 }
 
 TEST(BondFailure, TensionBreaksAtTheTensileStrength) {
@@ -98,7 +98,7 @@ TEST(BondFailure, TensionBreaksAtTheTensileStrength) {
   ASSERT_FALSE(std::isnan(t));
   EXPECT_GE(t, expected - 1e-3 * p.params.time_step);
   EXPECT_LE(t, expected + p.params.time_step * 1.001);
-  EXPECT_EQ(p.world.bonds.failure_mode[0], static_cast<std::uint8_t>(FailureMode::Tensile));
+  EXPECT_EQ(p.world.bonds.failureMode(0), FailureMode::Tensile);
 }
 
 TEST(BondFailure, TransverseSlidingBreaksAtTheShearStrength) {
@@ -113,7 +113,7 @@ TEST(BondFailure, TransverseSlidingBreaksAtTheShearStrength) {
   ASSERT_FALSE(std::isnan(t));
   EXPECT_GE(t, expected - 1e-3 * p.params.time_step);
   EXPECT_LE(t, expected + p.params.time_step * 1.001);
-  EXPECT_EQ(p.world.bonds.failure_mode[0], static_cast<std::uint8_t>(FailureMode::Shear));
+  EXPECT_EQ(p.world.bonds.failureMode(0), FailureMode::Shear);
 }
 
 TEST(BondFailure, CompressionBreaksAtTheCompressiveStrength) {
@@ -125,7 +125,7 @@ TEST(BondFailure, CompressionBreaksAtTheCompressiveStrength) {
   ASSERT_FALSE(std::isnan(t));
   EXPECT_GE(t, expected - 1e-3 * p.params.time_step);
   EXPECT_LE(t, expected + p.params.time_step * 1.001);
-  EXPECT_EQ(p.world.bonds.failure_mode[0], static_cast<std::uint8_t>(FailureMode::Compressive));
+  EXPECT_EQ(p.world.bonds.failureMode(0), FailureMode::Compressive);
 }
 
 TEST(BondFailure, StressJustBelowStrengthHolds) {

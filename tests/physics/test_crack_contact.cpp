@@ -65,7 +65,7 @@ TEST(CrackContact, CompressiveFailureHandsOnTheBondsEnergy) {
   for (int k = 0; k < 8000; ++k) sim.step();  // a half period of the soft spring: ~3,800
   omp_set_num_threads(omp_get_num_procs());
   ASSERT_TRUE(w.bonds.broken[0]);
-  EXPECT_EQ(w.bonds.failure_mode[0], static_cast<std::uint8_t>(FailureMode::Compressive));
+  EXPECT_EQ(w.bonds.failureMode(0), FailureMode::Compressive);
   const ParticleArrays& p = w.particles;
   ASSERT_GT(p.x[1] - p.x[0], kD) << "the discs should have separated";
   // Undamped and elastic throughout: the separation speed carries all the energy.

@@ -184,8 +184,8 @@ Outcome firstStep(double eps22, double gamma12) {
     if (!interior(L.world, b.i[k]) || !interior(L.world, b.j[k])) continue;
     if (!b.broken[k]) ++o.intact;
     else ++o.broken;
-    o.tensile += b.failure_mode[k] == static_cast<std::uint8_t>(FailureMode::Tensile);
-    o.shear += b.failure_mode[k] == static_cast<std::uint8_t>(FailureMode::Shear);
+    o.tensile += b.failureMode(k) == FailureMode::Tensile;
+    o.shear += b.failureMode(k) == FailureMode::Shear;
   }
   return o;
 }

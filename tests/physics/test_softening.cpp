@@ -84,7 +84,7 @@ TEST(Softening, CompressionCrushesAtTheStrengthWhateverTheFractureEnergy) {
   Simulation sim(pair.world, pair.params);
   while (!pair.world.bonds.broken[0] && sim.steps() < 100000) sim.step();
   ASSERT_TRUE(pair.world.bonds.broken[0]);
-  EXPECT_EQ(pair.world.bonds.failure_mode[0], static_cast<std::uint8_t>(FailureMode::Compressive));
+  EXPECT_EQ(pair.world.bonds.failureMode(0), FailureMode::Compressive);
   const double crush_stretch = -s.compressive_strength / s.youngs_modulus * kD;
   EXPECT_NEAR(pair.stretch(), crush_stretch, 1.01 * kSpeed * kStep);
   EXPECT_EQ(pair.world.bonds.softening_dissipated[0], 0.0);  // compression never damages
