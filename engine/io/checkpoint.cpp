@@ -54,7 +54,6 @@ void forEachArray(World& w, SimulationState& s, RunLoopState& r, F&& f) {
   f("bonds/broken", b.broken);
   f("failures/bond", b.failed_bond); f("failures/mode", b.failed_mode); f("failures/time", b.failed_time);
   f("bonds/peak_failure_index", b.peak_failure_index);
-  f("bonds/softening_dissipated", b.softening_dissipated);
   PairList& c = w.pairs;
   f("pairs/i", c.i); f("pairs/j", c.j); f("pairs/bond", c.bond); f("pairs/spring", c.spring);
   f("pairs/offset", c.offset); f("pairs/incidence", c.incidence);
@@ -83,6 +82,7 @@ void forEachScalar(World& w, SimulationState& s, RunLoopState& r, F&& f) {
   f("external_work", s.external_work); f("tool_friction_dissipated", s.tool_friction_dissipated);
   f("tool_damping_dissipated", s.tool_damping_dissipated);
   f("active_particle_steps", s.active_particle_steps);
+  f("softening_dissipated", s.softening_dissipated);
   f("acc_F_c", r.acc_F_c); f("acc_F_t", r.acc_F_t); f("acc_steps", r.acc_steps);
   f("last_F_c", r.last_F_c); f("last_F_t", r.last_F_t); f("balance_error", r.balance_error);
   f("frames", r.frames); f("samples", r.samples); f("wall_s", r.wall_s);

@@ -23,8 +23,7 @@ std::size_t BondArrays::add(std::int32_t a, std::int32_t b, BondType t, double l
   rest_dir_x.push_back(dir_x);
   rest_dir_y.push_back(dir_y);
   broken.push_back(0);
-  for (auto* v : {&peak_failure_index, &softening_dissipated})
-    v->push_back(0.0);
+  peak_failure_index.push_back(0.0);
   return i.size() - 1;
 }
 

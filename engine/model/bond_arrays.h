@@ -52,9 +52,8 @@ struct BondArrays {
   std::vector<std::uint8_t> failed_mode;  // FailureMode
   std::vector<double> failed_time;        // s
   // Softening: the largest failure index reached so far (1 = strength reached; damage grows
-  // beyond it) and the energy the damage has dissipated, J.
+  // beyond it). The energy the damage dissipates is summed per step (Simulation).
   std::vector<double> peak_failure_index;
-  std::vector<double> softening_dissipated;
   // Nothing per bond is written for the rest of the step: the bond phase adds its forces,
   // torques, damping and disc-stress terms straight into the discs' sums, and the frames
   // evaluate the bond stress again (engine/run/bond_state.h).

@@ -50,7 +50,6 @@ Simulation::Simulation(World& world, const SimulationParams& params)
   const std::size_t n = w_.particles.size();
   if (w_.bond_offset.size() != n + 1) w_.finaliseBonds();
   w_.tool.spring.assign(n, 0.0);
-  bond_dissipated_.assign(n, 0.0);
   sizeThreadScratch();
   disc_stress_ = discStressNeeded(w_);
   if (disc_stress_) {
@@ -83,6 +82,7 @@ SimulationState Simulation::saveState() const {
   s.tool_friction_dissipated = tool_friction_dissipated_;
   s.tool_damping_dissipated = tool_damping_dissipated_;
   s.active_particle_steps = active_particle_steps_;
+  s.softening_dissipated = softening_dissipated_;
   return s;
 }
 
@@ -102,6 +102,7 @@ void Simulation::restoreState(const SimulationState& s) {
   tool_friction_dissipated_ = s.tool_friction_dissipated;
   tool_damping_dissipated_ = s.tool_damping_dissipated;
   active_particle_steps_ = s.active_particle_steps;
+  softening_dissipated_ = s.softening_dissipated;
   if (w_.particles.asleep.size() != n)
     throw std::invalid_argument("sleep flags for " + std::to_string(w_.particles.asleep.size()) +
                                 " of " + std::to_string(n) + " particles");
@@ -125,6 +126,7 @@ void Simulation::sizeThreadScratch() {
   const std::size_t threads = static_cast<std::size_t>(omp_get_max_threads());
   if (broken_by_thread_.size() < threads) broken_by_thread_.resize(threads);
   if (shared_by_thread_.size() < threads) shared_by_thread_.resize(threads);
+  if (softened_by_thread_.size() < threads) softened_by_thread_.resize(threads);
   if (disp_by_thread_.size() < threads) disp_by_thread_.resize(threads);
   if (bad_by_thread_.size() < threads) bad_by_thread_.resize(threads);
   if (worst_by_thread_.size() < threads) worst_by_thread_.resize(threads);
@@ -216,7 +218,7 @@ void Simulation::driftChunk(int t, int threads) {
     p.vx[i] += p.fx[i] * p.inv_mass[i] * half;
     p.vy[i] += p.fy[i] * p.inv_mass[i] * half;
     p.omega[i] += p.torque[i] * p.inv_inertia[i] * half;
-    p.fx[i] = p.fy[i] = p.torque[i] = bond_dissipated_[i] = 0;  // this step's sums start here
+    p.fx[i] = p.fy[i] = p.torque[i] = 0;  // this step's sums start here
     p.x[i] += p.vx[i] * dt;
     p.y[i] += p.vy[i] * dt;
     p.rotation[i] += p.omega[i] * dt;
@@ -339,22 +341,23 @@ void Simulation::rebuildToolCandidates() {
   // Particles leaving the list lose their tool history only once out of contact (see tool phase).
 }
 
-// Thread 0's bonds come first: no earlier thread reaches its discs.
+// One loop per case [shared discs possible][some discs asleep][disc stress]: thread 0's bonds
+// come first, so no earlier thread reaches its discs.
 void Simulation::bondChunk(int t, int threads) {
-  if (disc_stress_) {
-    if (t == 0) bondLoop<false, true>(t, threads);
-    else bondLoop<true, true>(t, threads);
-  } else {
-    if (t == 0) bondLoop<false, false>(t, threads);
-    else bondLoop<true, false>(t, threads);
-  }
+  using Loop = void (Simulation::*)(int, int);
+  static constexpr Loop kLoops[2][2][2] = {
+      {{&Simulation::bondLoop<false, false, false>, &Simulation::bondLoop<false, false, true>},
+       {&Simulation::bondLoop<false, true, false>, &Simulation::bondLoop<false, true, true>}},
+      {{&Simulation::bondLoop<true, false, false>, &Simulation::bondLoop<true, false, true>},
+       {&Simulation::bondLoop<true, true, false>, &Simulation::bondLoop<true, true, true>}}};
+  (this->*kLoops[t > 0][!active_.all][disc_stress_])(t, threads);
 }
 
-template <bool kMayShare, bool kStress>
+template <bool kMayShare, bool kPartial, bool kStress>
 void Simulation::bondLoop(int t, int threads) {
   ParticleArrays& p = w_.particles;
   BondArrays& b = w_.bonds;
-  const bool partial = !active_.all;
+  constexpr bool partial = kPartial;  // some discs sleep: the loop runs over the awake bonds
   const long m = partial ? static_cast<long>(active_.bonds.size()) : static_cast<long>(b.size());
   const double now = time_, dt = params_.time_step;
   long lo, hi;
@@ -369,6 +372,8 @@ void Simulation::bondLoop(int t, int threads) {
   auto& events = broken_by_thread_[t];
   auto& shared = shared_by_thread_[t];
   shared.clear();
+  auto& softened = softened_by_thread_[t];
+  softened.clear();
   // A disc's incidences are in bond order: it is shared when its first bond lies before this
   // chunk's first one (an earlier thread may add to its sums).
   const long first_bond = lo < hi ? (partial ? active_.bonds[lo] : lo) : 0;
@@ -381,7 +386,7 @@ void Simulation::bondLoop(int t, int threads) {
     p.fx[q] += fx;
     p.fy[q] += fy;
     p.torque[q] += torque;
-    bond_dissipated_[q] += dissipated;
+    p.damping_dissipated[q] += dissipated;
     if (kStress) {
       bond_stress_transverse_[q] += stress.transverse;
       bond_stress_shear_[q] += stress.shear;
@@ -430,7 +435,7 @@ void Simulation::bondLoop(int t, int threads) {
     if (f.value > kappa_before && f.value > 1) {
       // Damage grows: the energy it takes out of the bond is dissipated by fracture.
       const double damage = softeningDamage(f.value, kappa_f);
-      b.softening_dissipated[k] += (damage - damage_before) * energies().damageable_energy;
+      softened.push_back((damage - damage_before) * energies().damageable_energy);
       b.peak_failure_index[k] = f.value;
       r = evaluateBeamBond(in, c, tau, damage);
     } else if (f.value > kappa_before) {
@@ -456,7 +461,7 @@ void Simulation::resetForceSums() {
   ParticleArrays& p = w_.particles;
   for (long a = 0; a < activeParticleCount(); ++a) {
     const std::int32_t q = activeParticle(a);
-    p.fx[q] = p.fy[q] = p.torque[q] = bond_dissipated_[q] = 0;
+    p.fx[q] = p.fy[q] = p.torque[q] = 0;
   }
   addExternalLoadsToSums();
 }
@@ -484,7 +489,7 @@ void Simulation::addSharedBondTerms(long lo, long hi) {
         p.fx[s.disc] += s.fx;
         p.fy[s.disc] += s.fy;
         p.torque[s.disc] += s.torque;
-        bond_dissipated_[s.disc] += s.dissipated;
+        p.damping_dissipated[s.disc] += s.dissipated;
         if (disc_stress_) {
           bond_stress_transverse_[s.disc] += s.stress_transverse;
           bond_stress_shear_[s.disc] += s.stress_shear;
@@ -498,6 +503,8 @@ void Simulation::finishForces() {
   BondArrays& b = w_.bonds;
   const double now = time_;
   last_broken_.clear();
+  for (const auto& softened : softened_by_thread_)
+    for (const double e : softened) softening_dissipated_ += e;
   for (auto& events : broken_by_thread_)
     for (const BreakRecord& e : events) {
       b.addFailure(e.bond, e.mode, now);
@@ -592,7 +599,7 @@ void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
     const long q = activeParticle(a);
     // The external load and the bonds' terms are in the sums already (bond phase).
     double fx = p.fx[q], fy = p.fy[q], tq = p.torque[q];
-    double dissipated = bond_dissipated_[q], friction = 0;
+    double dissipated = 0, friction = 0;
     // Only kStress: the disc stress (disc_stress.h) from the bonds' terms, the contacts' and
     // the tool's, read by the next step's bond phase. Sleeping discs keep theirs.
     FibreFrameStress stress{0, 0};
@@ -766,7 +773,6 @@ EnergySnapshot Simulation::energy() const {
   }
   const BondArrays& b = w_.bonds;
   for (std::size_t k = 0; k < b.size(); ++k) {
-    e.fracture_dissipated += b.softening_dissipated[k];
     if (b.broken[k]) continue;
     const auto bond = static_cast<std::int32_t>(k);
     e.bond += evaluateBeamBond(bondInput(w_, bond), b.sections[b.type[k]], 0, bondDamage(b, bond)).energy;
@@ -791,7 +797,7 @@ EnergySnapshot Simulation::energy() const {
   }
   e.damping_dissipated += tool_damping_dissipated_;
   e.friction_dissipated += tool_friction_dissipated_;
-  e.fracture_dissipated += fracture_dissipated_;
+  e.fracture_dissipated = softening_dissipated_ + fracture_dissipated_;
   e.tool_work = tool_work_;
   e.external_work = external_work_;
   return e;

@@ -45,6 +45,7 @@ struct SimulationState {
   double fracture_dissipated = 0, tool_work = 0, external_work = 0;
   double tool_friction_dissipated = 0, tool_damping_dissipated = 0;
   long active_particle_steps = 0;
+  double softening_dissipated = 0;
 };
 
 class Simulation {
@@ -59,6 +60,8 @@ class Simulation {
   // Bonds broken in the last step, ascending.
   const std::vector<BrokenBondEvent>& lastBroken() const { return last_broken_; }
   long neighbourListBuilds() const { return list_builds_; }
+  // The part of energy().fracture_dissipated that softening bonds dissipated, J.
+  double softeningDissipated() const { return softening_dissipated_; }
   // Sum over the steps of the discs integrated (all of them unless some sleep).
   long activeParticleSteps() const { return active_particle_steps_; }
   const ActiveSets& activeSets() const { return active_; }
@@ -76,7 +79,7 @@ class Simulation {
   void updateNeighbourLists();
   void addExternalWork();
   void bondChunk(int t, int threads);
-  template <bool kMayShare, bool kStress>
+  template <bool kMayShare, bool kPartial, bool kStress>
   void bondLoop(int t, int threads);
   void resetForceSums();       // the constructor's: zero sums, the external loads added
   void addExternalLoadsToSums();
@@ -115,8 +118,9 @@ class Simulation {
     FailureMode mode;
   };
   std::vector<std::vector<BreakRecord>> broken_by_thread_;
+  std::vector<std::vector<double>> softened_by_thread_;  // J dissipated by damage growth, by bond
   // The bond loop adds each bond's force, torques and damping straight into its discs' sums
-  // (p.fx, p.fy, p.torque, bond_dissipated_), in bond order: the order the gather summed them
+  // (p.fx, p.fy, p.torque, p.damping_dissipated), in bond order: the order the gather summed them
   // in. A disc that some earlier thread's bonds also reach is shared: its terms wait in the
   // thread's list and the gather adds them in thread order, then bond order (the same order).
   struct SharedBondTerm {
@@ -125,7 +129,6 @@ class Simulation {
     double stress_transverse, stress_shear;  // N m: the bond's term of the disc stress (x V)
   };
   std::vector<std::vector<SharedBondTerm>> shared_by_thread_;
-  std::vector<double> bond_dissipated_;  // J per disc in this step, by the bonds (scratch)
   // The bonds' terms of each disc's fibre-plane traction times its volume, N m (only when
   // disc_stress_); the gather adds the contacts' and the tool's, divides and zeroes them.
   std::vector<double> bond_stress_transverse_, bond_stress_shear_;
@@ -137,6 +140,7 @@ class Simulation {
   long max_overlap_particle_ = -1;
   // Energy accounts not held per particle.
   double fracture_dissipated_ = 0, tool_work_ = 0, external_work_ = 0;
+  double softening_dissipated_ = 0;  // J, the part of the fracture account from damage growth
   double tool_friction_dissipated_ = 0, tool_damping_dissipated_ = 0;
   SleepController sleep_;
   ActiveSets active_;

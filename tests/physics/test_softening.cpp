@@ -87,7 +87,7 @@ TEST(Softening, CompressionCrushesAtTheStrengthWhateverTheFractureEnergy) {
   EXPECT_EQ(pair.world.bonds.failureMode(0), FailureMode::Compressive);
   const double crush_stretch = -s.compressive_strength / s.youngs_modulus * kD;
   EXPECT_NEAR(pair.stretch(), crush_stretch, 1.01 * kSpeed * kStep);
-  EXPECT_EQ(pair.world.bonds.softening_dissipated[0], 0.0);  // compression never damages
+  EXPECT_EQ(sim.softeningDissipated(), 0.0);  // compression never damages
 }
 
 TEST(Softening, BrittleBondStoresNoSofteningEnergy) {
@@ -96,7 +96,7 @@ TEST(Softening, BrittleBondStoresNoSofteningEnergy) {
   Simulation sim(pair.world, pair.params);
   while (!pair.world.bonds.broken[0] && sim.steps() < 100000) sim.step();
   ASSERT_TRUE(pair.world.bonds.broken[0]);
-  EXPECT_EQ(pair.world.bonds.softening_dissipated[0], 0.0);
+  EXPECT_EQ(sim.softeningDissipated(), 0.0);
   // The released elastic energy at the strength: 1/2 sigma_T^2 / E A L0, within one step.
   const double released = 0.5 * s.tensile_strength * s.tensile_strength / s.youngs_modulus * s.area() * kD;
   EXPECT_NEAR(sim.energy().fracture_dissipated, released, 3e-3 * released);  // a step is 0.1 % of the stretch
