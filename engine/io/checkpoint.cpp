@@ -51,14 +51,9 @@ void forEachArray(World& w, SimulationState& s, RunLoopState& r, F&& f) {
   f("particles/fibre_plane_normal_stress", p.fibre_plane_normal_stress);
   f("particles/fibre_plane_shear_stress", p.fibre_plane_shear_stress);
   BondArrays& b = w.bonds;
-  f("bonds/broken", b.broken); f("bonds/failure_mode", b.failure_mode);
-  f("bonds/broken_time", b.broken_time);
+  f("bonds/broken", b.broken);
+  f("failures/bond", b.failed_bond); f("failures/mode", b.failed_mode); f("failures/time", b.failed_time);
   f("bonds/peak_failure_index", b.peak_failure_index);
-  f("bonds/softening_dissipated", b.softening_dissipated);
-  f("bonds/force_x", b.force_x); f("bonds/force_y", b.force_y);
-  f("bonds/torque_i", b.torque_i); f("bonds/torque_j", b.torque_j);
-  f("bonds/max_normal_stress", b.max_normal_stress);
-  f("bonds/dissipation_power", b.dissipation_power);
   PairList& c = w.pairs;
   f("pairs/i", c.i); f("pairs/j", c.j); f("pairs/bond", c.bond); f("pairs/spring", c.spring);
   f("pairs/offset", c.offset); f("pairs/incidence", c.incidence);
@@ -92,6 +87,7 @@ void forEachScalar(World& w, SimulationState& s, RunLoopState& r, F&& f) {
   f("outflow_momentum_x", o.momentum_x); f("outflow_momentum_y", o.momentum_y);
   f("outflow_energy", o.energy); f("outflow_fastest_speed", o.fastest_speed);
   f("outflow_fastest_disc", o.fastest_disc); f("outflow_fastest_step", o.fastest_step);
+  f("softening_dissipated", s.softening_dissipated);
   f("acc_F_c", r.acc_F_c); f("acc_F_t", r.acc_F_t); f("acc_steps", r.acc_steps);
   f("last_F_c", r.last_F_c); f("last_F_t", r.last_F_t); f("balance_error", r.balance_error);
   f("frames", r.frames); f("samples", r.samples); f("wall_s", r.wall_s);
@@ -293,6 +289,11 @@ void readCheckpointState(const std::string& path, World& w, SimulationState& s,
   if (c.j.size() != c.i.size() || c.bond.size() != c.i.size() || c.spring.size() != c.i.size() ||
       c.offset.size() != n + 1 || c.incidence.size() > 2 * c.i.size())
     bad(path, "inconsistent pair list");
+  const BondArrays& b = w.bonds;
+  if (b.failed_mode.size() != b.failed_bond.size() || b.failed_time.size() != b.failed_bond.size())
+    bad(path, "inconsistent failure list");
+  for (const auto k : b.failed_bond)
+    if (k < 0 || static_cast<std::size_t>(k) >= m || !b.broken[k]) bad(path, "failed bond out of range or intact");
   const auto& ct = w.tool.contour;
   if (ct.tangential_impulse.size() != ct.normal_impulse.size() ||
       ct.friction_work.size() != ct.normal_impulse.size())

@@ -4,7 +4,10 @@
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <utility>
+
+#include "engine/run/bond_state.h"
 
 namespace chipdem {
 
@@ -215,7 +218,8 @@ void RunWriter::writeFrame(const World& w, double time_s, long step, double cut_
     double s = 0;
     for (std::int32_t e = w.bond_offset[i]; e < w.bond_offset[i + 1]; ++e) {
       const std::int32_t b = w.bond_incidence[e] >> 1;
-      if (!w.bonds.broken[b]) s = std::max(s, w.bonds.max_normal_stress[b]);
+      // The bond phase's value of the last step (bond_state.h): not stored per bond.
+      if (!w.bonds.broken[b]) s = std::max(s, evaluateBond(w, b).max_normal_stress);
     }
     stress[i] = static_cast<float>(s * 1e-6);
   }
@@ -239,8 +243,15 @@ void RunWriter::writeBonds(const BondArrays& b) {
   h5::writeDataset(g, "i", b.i);
   h5::writeDataset(g, "j", b.j);
   h5::writeDataset(g, "type", b.type);
-  h5::writeDataset(g, "broken_time_s", b.broken_time);
-  h5::writeDataset(g, "failure_mode", b.failure_mode);
+  // Per bond, from the failures: NaN and 0 (intact) for the bonds that hold.
+  std::vector<double> broken_time(b.size(), std::numeric_limits<double>::quiet_NaN());
+  std::vector<std::uint8_t> mode(b.size(), 0);
+  for (std::size_t e = 0; e < b.failed_bond.size(); ++e) {
+    broken_time[b.failed_bond[e]] = b.failed_time[e];
+    mode[b.failed_bond[e]] = b.failed_mode[e];
+  }
+  h5::writeDataset(g, "broken_time_s", broken_time);
+  h5::writeDataset(g, "failure_mode", mode);
 }
 
 void RunWriter::writeContour(const ContourAccumulator& c, double duration_s, double thickness_m) {

@@ -47,22 +47,26 @@ struct BondArrays {
   std::vector<double> rest_length;      // m
   std::vector<double> rest_dir_x, rest_dir_y;  // unit vector i -> j at t = 0
   std::vector<std::uint8_t> broken;     // 1 once failed (irreversible)
-  std::vector<std::uint8_t> failure_mode;
-  std::vector<double> broken_time;      // s, NaN while intact
+  // The failures in the order they happened (by step, then by bond): few bonds break, so the
+  // mode and time are kept per failure, not per bond.
+  std::vector<std::int32_t> failed_bond;
+  std::vector<std::uint8_t> failed_mode;  // FailureMode
+  std::vector<double> failed_time;        // s
   // Softening: the largest failure index reached so far (1 = strength reached; damage grows
-  // beyond it) and the energy the damage has dissipated, J.
+  // beyond it). The energy the damage dissipates is summed per step (Simulation).
   std::vector<double> peak_failure_index;
-  std::vector<double> softening_dissipated;
-  // Written by the bond phase every step, read by the gather phase.
-  std::vector<double> force_x, force_y;  // force on j (i gets the opposite)
-  std::vector<double> torque_i, torque_j;
-  std::vector<double> max_normal_stress;  // Pa, of the last evaluation
-  std::vector<double> dissipation_power;  // W, damping in the bond
+  // Nothing per bond is written for the rest of the step: the bond phase adds its forces,
+  // torques, damping and disc-stress terms straight into the discs' sums, and the frames
+  // evaluate the bond stress again (engine/run/bond_state.h).
 
   std::array<BeamSection, kBondTypeCount> sections;
   std::array<double, kBondTypeCount> damping_time_by_type{};
 
   std::size_t size() const { return i.size(); }
+  // Bond k's failure: Intact and NaN while it holds (a search of the failures: not for loops).
+  FailureMode failureMode(std::size_t k) const;
+  double brokenTime(std::size_t k) const;
+  void addFailure(std::int32_t k, FailureMode mode, double time);
   std::size_t add(std::int32_t a, std::int32_t b, BondType t, double length, double dir_x,
                   double dir_y);
 };

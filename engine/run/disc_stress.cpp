@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "engine/run/bond_state.h"
+
 namespace chipdem {
 
 bool discStressNeeded(const World& w) {
@@ -30,7 +32,8 @@ PlaneStress discStress(const World& w, std::int32_t q, long tool_candidate) {
     const std::int32_t k = w.bond_incidence[e] >> 1;
     if (b.broken[k]) continue;
     const std::int32_t i = b.i[k], j = b.j[k];
-    add(-0.5 * (p.x[j] - p.x[i]), -0.5 * (p.y[j] - p.y[i]), b.force_x[k], b.force_y[k]);
+    const Vec2 f = evaluateBond(w, k).force_on_j;
+    add(-0.5 * (p.x[j] - p.x[i]), -0.5 * (p.y[j] - p.y[i]), f.x(), f.y());
   }
   // A contact acts mid-overlap, at arm_i along n from i and arm_j against n from j: both ends
   // give -arm n (x) f_j.

@@ -66,10 +66,7 @@ long Simulation::takeOutDiscsOutside() {
       const std::int32_t k = w_.bond_incidence[e] >> 1;
       if (b.broken[k]) continue;
       b.broken[k] = 1;
-      b.failure_mode[k] = static_cast<std::uint8_t>(FailureMode::Outflow);
-      b.broken_time[k] = time_;
-      b.force_x[k] = b.force_y[k] = b.torque_i[k] = b.torque_j[k] = 0;  // the gather reads them
-      b.dissipation_power[k] = 0;
+      b.addFailure(k, FailureMode::Outflow, time_);
     }
   }
   outflow_.energy += stored_before - energy().stored();

@@ -16,6 +16,7 @@
 #include "engine/laws/bond_softening.h"
 #include "engine/laws/hashin_failure.h"
 #include "engine/run/diagnostics.h"
+#include "engine/run/bond_state.h"
 #include "engine/run/disc_stress.h"
 #include "engine/run/parallel.h"
 
@@ -51,9 +52,12 @@ Simulation::Simulation(World& world, const SimulationParams& params)
   w_.tool.spring.assign(n, 0.0);
   sizeThreadScratch();
   disc_stress_ = discStressNeeded(w_);
-  if (disc_stress_)
+  if (disc_stress_) {
     for (auto* a : {&w_.particles.fibre_plane_normal_stress, &w_.particles.fibre_plane_shear_stress})
       a->resize(n, 0.0);
+    bond_stress_transverse_.assign(n, 0.0);
+    bond_stress_shear_.assign(n, 0.0);
+  }
   sleep_ = SleepController(w_, params_.sleep, params_.time_step);
   buildActiveSets(w_, active_);
   rebuildPairs();
@@ -84,6 +88,7 @@ SimulationState Simulation::saveState() const {
   s.tool_damping_dissipated = tool_damping_dissipated_;
   s.active_particle_steps = active_particle_steps_;
   s.outflow = outflow_;
+  s.softening_dissipated = softening_dissipated_;
   return s;
 }
 
@@ -104,6 +109,7 @@ void Simulation::restoreState(const SimulationState& s) {
   tool_damping_dissipated_ = s.tool_damping_dissipated;
   active_particle_steps_ = s.active_particle_steps;
   outflow_ = s.outflow;
+  softening_dissipated_ = s.softening_dissipated;
   if (w_.particles.asleep.size() != n)
     throw std::invalid_argument("sleep flags for " + std::to_string(w_.particles.asleep.size()) +
                                 " of " + std::to_string(n) + " particles");
@@ -126,6 +132,8 @@ void Simulation::restoreState(const SimulationState& s) {
 void Simulation::sizeThreadScratch() {
   const std::size_t threads = static_cast<std::size_t>(omp_get_max_threads());
   if (broken_by_thread_.size() < threads) broken_by_thread_.resize(threads);
+  if (shared_by_thread_.size() < threads) shared_by_thread_.resize(threads);
+  if (softened_by_thread_.size() < threads) softened_by_thread_.resize(threads);
   if (disp_by_thread_.size() < threads) disp_by_thread_.resize(threads);
   if (bad_by_thread_.size() < threads) bad_by_thread_.resize(threads);
   if (worst_by_thread_.size() < threads) worst_by_thread_.resize(threads);
@@ -157,6 +165,7 @@ void Simulation::step() {
           moveTool();
           updateNeighbourLists();
           addExternalWork();
+          addExternalLoadsToSums();
         }
       } catch (...) {
         failure = std::current_exception();
@@ -181,6 +190,7 @@ void Simulation::computeForces(bool kick) {
   sizeThreadScratch();
   for (auto& events : broken_by_thread_) events.clear();
   std::fill(worst_by_thread_.begin(), worst_by_thread_.end(), 0.0);
+  resetForceSums();
 #pragma omp parallel if (activeParticleCount() >= kParallelMinParticles)
   forcesInRegion(omp_get_thread_num(), omp_get_num_threads(), kick);
   finishForces();
@@ -201,27 +211,6 @@ void Simulation::forcesInRegion(int t, int threads, bool kick) {
   contactChunk(t, threads);
 #pragma omp barrier
   gatherAndKickChunk(t, threads, kick);
-  if (disc_stress_) discStressChunk(t, threads);  // read by the next step's bond phase
-}
-
-// After this step's forces, per disc: no barrier, the next reader (the bond phase) comes after
-// the next step's drift barrier. Sleeping discs keep the stress they fell asleep with.
-void Simulation::discStressChunk(int t, int threads) {
-  ParticleArrays& p = w_.particles;
-  const std::vector<std::int32_t>& cand = w_.tool.candidates;
-  long lo, hi;
-  chunkOf(activeParticleCount(), t, threads, lo, hi);
-  std::size_t next_cand =
-      lo < hi ? std::lower_bound(cand.begin(), cand.end(), activeParticle(lo)) - cand.begin() : cand.size();
-  for (long a = lo; a < hi; ++a) {
-    const std::int32_t q = activeParticle(a);
-    while (next_cand < cand.size() && cand[next_cand] < q) ++next_cand;
-    const bool at_tool = next_cand < cand.size() && cand[next_cand] == q;
-    const FibreFrameStress s =
-        inFibreFrame(discStress(w_, q, at_tool ? static_cast<long>(next_cand) : -1), w_.fibre_direction);
-    p.fibre_plane_normal_stress[q] = s.transverse;
-    p.fibre_plane_shear_stress[q] = s.shear;
-  }
 }
 
 void Simulation::driftChunk(int t, int threads) {
@@ -236,6 +225,7 @@ void Simulation::driftChunk(int t, int threads) {
     p.vx[i] += p.fx[i] * p.inv_mass[i] * half;
     p.vy[i] += p.fy[i] * p.inv_mass[i] * half;
     p.omega[i] += p.torque[i] * p.inv_inertia[i] * half;
+    p.fx[i] = p.fy[i] = p.torque[i] = 0;  // this step's sums start here
     p.x[i] += p.vx[i] * dt;
     p.y[i] += p.vy[i] * dt;
     p.rotation[i] += p.omega[i] * dt;
@@ -363,11 +353,25 @@ void Simulation::rebuildToolCandidates() {
   // Particles leaving the list lose their tool history only once out of contact (see tool phase).
 }
 
+// One loop per case [shared discs possible][some discs asleep][disc stress]: thread 0's bonds
+// come first, so no earlier thread reaches its discs.
 void Simulation::bondChunk(int t, int threads) {
-  const ParticleArrays& p = w_.particles;
+  using Loop = void (Simulation::*)(int, int);
+  static constexpr Loop kLoops[2][2][2] = {
+      {{&Simulation::bondLoop<false, false, false>, &Simulation::bondLoop<false, false, true>},
+       {&Simulation::bondLoop<false, true, false>, &Simulation::bondLoop<false, true, true>}},
+      {{&Simulation::bondLoop<true, false, false>, &Simulation::bondLoop<true, false, true>},
+       {&Simulation::bondLoop<true, true, false>, &Simulation::bondLoop<true, true, true>}}};
+  (this->*kLoops[t > 0][!active_.all][disc_stress_])(t, threads);
+}
+
+template <bool kMayShare, bool kPartial, bool kStress>
+void Simulation::bondLoop(int t, int threads) {
+  ParticleArrays& p = w_.particles;
   BondArrays& b = w_.bonds;
-  const long m = active_.all ? static_cast<long>(b.size()) : static_cast<long>(active_.bonds.size());
-  const double now = time_;
+  constexpr bool partial = kPartial;  // some discs sleep: the loop runs over the awake bonds
+  const long m = partial ? static_cast<long>(active_.bonds.size()) : static_cast<long>(b.size());
+  const double now = time_, dt = params_.time_step;
   long lo, hi;
   chunkOf(m, t, threads, lo, hi);
   // Per bond type, hoisted out of the loop (the same bits as deriving them per bond).
@@ -377,79 +381,145 @@ void Simulation::bondChunk(int t, int threads) {
     constants[type] = BeamSectionConstants(b.sections[type]);
     softening_length[type] = effectiveSofteningLength(b.sections[type]);
   }
-  {
-    auto& events = broken_by_thread_[t];
-    for (long a = lo; a < hi; ++a) {
-      const long k = active_.all ? a : active_.bonds[a];
-      if (b.broken[k]) continue;
-      const std::int32_t i = b.i[k], j = b.j[k];
-      const BeamBondInput in{Vec2(p.x[j] - p.x[i], p.y[j] - p.y[i]),
-                             Vec2(p.vx[j] - p.vx[i], p.vy[j] - p.vy[i]),
-                             p.rotation[i],
-                             p.rotation[j],
-                             p.omega[i],
-                             p.omega[j],
-                             Vec2(b.rest_dir_x[k], b.rest_dir_y[k]),
-                             b.rest_length[k]};
-      const BeamSection& section = b.sections[b.type[k]];
-      const BeamSectionConstants& c = constants[b.type[k]];
-      const double kappa_f = ruptureIndex(softening_length[b.type[k]], b.rest_length[k]);
-      const double kappa_before = b.peak_failure_index[k];
-      const double damage_before = softeningDamage(kappa_before, kappa_f);
-      const double tau = b.damping_time_by_type[b.type[k]];
-      // Nearly every bond is undamaged: its forces without the energies, which only a bond
-      // that breaks or starts to soften needs (it evaluates them below, rarely).
-      const bool undamaged = damage_before == 0;
-      BeamBondResult r = undamaged ? evaluateUndamagedBeamBond(in, c, tau)
-                                   : evaluateBeamBond(in, c, tau, damage_before);
-      const auto energies = [&]() -> const BeamBondResult& {
-        if (undamaged) r = evaluateBeamBond(in, c, tau, damage_before);
-        return r;
-      };
-      const FailureIndex f = section.failure_rule == FailureRule::BondStress
-                                 ? failureIndex(r, section)
-                                 : hashinFailureIndex(bondFibrePlaneStress(p, i, j), r, section);
-      const FailureMode rupture = ruptureMode(f, kappa_f);
-      if (rupture != FailureMode::Intact) {
-        b.broken[k] = 1;
-        b.peak_failure_index[k] = std::max(kappa_before, f.value);
-        b.failure_mode[k] = static_cast<std::uint8_t>(rupture);
-        b.broken_time[k] = now;
-        b.force_x[k] = b.force_y[k] = b.torque_i[k] = b.torque_j[k] = 0;
-        b.dissipation_power[k] = 0;
-        // The compression part stays as crack-face contact energy (see World::crack_contact).
-        const double stretch = in.rel_position.norm() - in.rest_length;
-        const double kept = stretch < 0 ? normalSpringEnergy(-stretch, w_.crack_contact[b.type[k]]) : 0.0;
-        events.push_back({static_cast<std::int32_t>(k), energies().energy - kept});
-        continue;
-      }
-      if (f.value > kappa_before && f.value > 1) {
-        // Damage grows: the energy it takes out of the bond is dissipated by fracture.
-        const double damage = softeningDamage(f.value, kappa_f);
-        b.softening_dissipated[k] += (damage - damage_before) * energies().damageable_energy;
-        b.peak_failure_index[k] = f.value;
-        r = evaluateBeamBond(in, c, tau, damage);
-      } else if (f.value > kappa_before) {
-        b.peak_failure_index[k] = f.value;
-      }
-      b.force_x[k] = r.force_on_j.x();
-      b.force_y[k] = r.force_on_j.y();
-      b.torque_i[k] = r.torque_i;
-      b.torque_j[k] = r.torque_j;
-      b.max_normal_stress[k] = r.max_normal_stress;
-      b.dissipation_power[k] = r.dissipation_power;
+  auto& events = broken_by_thread_[t];
+  auto& shared = shared_by_thread_[t];
+  shared.clear();
+  auto& softened = softened_by_thread_[t];
+  softened.clear();
+  // A disc's incidences are in bond order: it is shared when its first bond lies before this
+  // chunk's first one (an earlier thread may add to its sums).
+  const long first_bond = lo < hi ? (partial ? active_.bonds[lo] : lo) : 0;
+  const auto addTerms = [&](std::int32_t q, double fx, double fy, double torque, double dissipated,
+                            const FibreFrameStress& stress) {
+    if (kMayShare && (w_.bond_incidence[w_.bond_offset[q]] >> 1) < first_bond) {
+      shared.push_back({q, fx, fy, torque, dissipated, stress.transverse, stress.shear});
+      return;
     }
+    p.fx[q] += fx;
+    p.fy[q] += fy;
+    p.torque[q] += torque;
+    p.damping_dissipated[q] += dissipated;
+    if (kStress) {
+      bond_stress_transverse_[q] += stress.transverse;
+      bond_stress_shear_[q] += stress.shear;
+    }
+  };
+  for (long a = lo; a < hi; ++a) {
+    const long k = partial ? active_.bonds[a] : a;
+    if (b.broken[k]) continue;
+    const std::int32_t i = b.i[k], j = b.j[k];
+    const BeamBondInput in{Vec2(p.x[j] - p.x[i], p.y[j] - p.y[i]),
+                           Vec2(p.vx[j] - p.vx[i], p.vy[j] - p.vy[i]),
+                           p.rotation[i],
+                           p.rotation[j],
+                           p.omega[i],
+                           p.omega[j],
+                           Vec2(b.rest_dir_x[k], b.rest_dir_y[k]),
+                           b.rest_length[k]};
+    const BeamSection& section = b.sections[b.type[k]];
+    const BeamSectionConstants& c = constants[b.type[k]];
+    const double kappa_f = ruptureIndex(softening_length[b.type[k]], b.rest_length[k]);
+    const double kappa_before = b.peak_failure_index[k];
+    const double damage_before = softeningDamage(kappa_before, kappa_f);
+    const double tau = b.damping_time_by_type[b.type[k]];
+    // Nearly every bond is undamaged: its forces without the energies, which only a bond
+    // that breaks or starts to soften needs (it evaluates them below, rarely).
+    const bool undamaged = damage_before == 0;
+    BeamBondResult r = undamaged ? evaluateUndamagedBeamBond(in, c, tau)
+                                 : evaluateBeamBond(in, c, tau, damage_before);
+    const auto energies = [&]() -> const BeamBondResult& {
+      if (undamaged) r = evaluateBeamBond(in, c, tau, damage_before);
+      return r;
+    };
+    const FailureIndex f = section.failure_rule == FailureRule::BondStress
+                               ? failureIndex(r, section)
+                               : hashinFailureIndex(bondFibrePlaneStress(p, i, j), r, section);
+    const FailureMode rupture = ruptureMode(f, kappa_f);
+    if (rupture != FailureMode::Intact) {
+      b.broken[k] = 1;
+      b.peak_failure_index[k] = std::max(kappa_before, f.value);
+      // The compression part stays as crack-face contact energy (see World::crack_contact).
+      const double stretch = in.rel_position.norm() - in.rest_length;
+      const double kept = stretch < 0 ? normalSpringEnergy(-stretch, w_.crack_contact[b.type[k]]) : 0.0;
+      events.push_back({static_cast<std::int32_t>(k), energies().energy - kept, rupture});
+      continue;
+    }
+    if (f.value > kappa_before && f.value > 1) {
+      // Damage grows: the energy it takes out of the bond is dissipated by fracture.
+      const double damage = softeningDamage(f.value, kappa_f);
+      softened.push_back((damage - damage_before) * energies().damageable_energy);
+      b.peak_failure_index[k] = f.value;
+      r = evaluateBeamBond(in, c, tau, damage);
+    } else if (f.value > kappa_before) {
+      b.peak_failure_index[k] = f.value;
+    }
+    // The bond acts at its midpoint: from either end r (x) f = -(x_j - x_i)/2 (x) f_j.
+    const FibreFrameStress stress =
+        kStress ? fibrePlaneTerm(-0.5 * in.rel_position, r.force_on_j, w_.fibre_direction)
+                : FibreFrameStress{0, 0};
+    // Next to a sleeping disc the awake one books the whole of the bond's dissipation, and
+    // the sleeping one's sums stay as they fell asleep.
+    const bool i_asleep = partial && p.asleep[i], j_asleep = partial && p.asleep[j];
+    if (!i_asleep)
+      addTerms(i, -r.force_on_j.x(), -r.force_on_j.y(), r.torque_i,
+               (j_asleep ? 1.0 : 0.5) * r.dissipation_power * dt, stress);
+    if (!j_asleep)
+      addTerms(j, r.force_on_j.x(), r.force_on_j.y(), r.torque_j,
+               (i_asleep ? 1.0 : 0.5) * r.dissipation_power * dt, stress);
   }
+}
+
+void Simulation::resetForceSums() {
+  ParticleArrays& p = w_.particles;
+  for (long a = 0; a < activeParticleCount(); ++a) {
+    const std::int32_t q = activeParticle(a);
+    p.fx[q] = p.fy[q] = p.torque[q] = 0;
+  }
+  addExternalLoadsToSums();
+}
+
+// Before the bond phase: the gather began each disc's sum with its external load.
+void Simulation::addExternalLoadsToSums() {
+  ParticleArrays& p = w_.particles;
+  for (const ParticleArrays::ExternalLoad& l : p.external_loads)
+    if (!p.asleep[l.disc]) {
+      p.fx[l.disc] = l.fx;
+      p.fy[l.disc] = l.fy;
+      p.torque[l.disc] = l.torque;
+    }
+}
+
+// The shared discs' terms, in thread order and each thread's in bond order, for the discs of
+// the gather chunk [lo, hi) (awake positions): after the bond phase's barrier.
+void Simulation::addSharedBondTerms(long lo, long hi) {
+  if (lo >= hi) return;
+  ParticleArrays& p = w_.particles;
+  const std::int32_t first = activeParticle(lo), last = activeParticle(hi - 1);
+  for (const auto& shared : shared_by_thread_)
+    for (const SharedBondTerm& s : shared)
+      if (s.disc >= first && s.disc <= last) {
+        p.fx[s.disc] += s.fx;
+        p.fy[s.disc] += s.fy;
+        p.torque[s.disc] += s.torque;
+        p.damping_dissipated[s.disc] += s.dissipated;
+        if (disc_stress_) {
+          bond_stress_transverse_[s.disc] += s.stress_transverse;
+          bond_stress_shear_[s.disc] += s.stress_shear;
+        }
+      }
 }
 
 // Sequential, after the force phases: broken bonds in bond order (released elastic energy goes
 // to fracture, counts per particle), and the largest overlap of the step.
 void Simulation::finishForces() {
-  const BondArrays& b = w_.bonds;
+  BondArrays& b = w_.bonds;
   const double now = time_;
   last_broken_.clear();
+  for (const auto& softened : softened_by_thread_)
+    for (const double e : softened) softening_dissipated_ += e;
   for (auto& events : broken_by_thread_)
     for (const BreakRecord& e : events) {
+      b.addFailure(e.bond, e.mode, now);
       fracture_dissipated_ += e.released_energy;
       ++w_.particles.bonds_broken[b.i[e.bond]];
       ++w_.particles.bonds_broken[b.j[e.bond]];
@@ -513,48 +583,41 @@ void Simulation::contactChunk(int t, int threads) {
 
 void Simulation::gatherAndKickChunk(int t, int threads, bool kick) {
   // Compiled twice: without sleeping discs the loop has no test for them.
-  if (active_.all) gatherAndKickLoop<false>(t, threads, kick);
-  else gatherAndKickLoop<true>(t, threads, kick);
+  if (disc_stress_) {
+    if (active_.all) gatherAndKickLoop<false, true>(t, threads, kick);
+    else gatherAndKickLoop<true, true>(t, threads, kick);
+  } else {
+    if (active_.all) gatherAndKickLoop<false, false>(t, threads, kick);
+    else gatherAndKickLoop<true, false>(t, threads, kick);
+  }
 }
 
-template <bool partial>
+template <bool partial, bool kStress>
 void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
   ParticleArrays& p = w_.particles;
-  const BondArrays& b = w_.bonds;
   const PairList& c = w_.pairs;
   const ToolState& tool = w_.tool;
   const double dt = params_.time_step, damping = params_.global_damping, half = 0.5 * dt;
   long lo, hi;
   chunkOf(activeParticleCount(), t, threads, lo, hi);
-  // Next to a sleeping disc (`partial`) an awake one books the whole of a bond's or contact's
-  // dissipation (the sleeping end books nothing).
+  // Next to a sleeping disc (`partial`) an awake one books the whole of a contact's dissipation
+  // (the sleeping end books nothing).
   // The tool's candidates are ascending: walk them beside the chunk's discs.
   const std::vector<std::int32_t>& cand = tool.candidates;
   std::size_t next_cand =
       lo < hi ? std::lower_bound(cand.begin(), cand.end(), activeParticle(lo)) - cand.begin() : cand.size();
-  // The external loads are ascending too (usually none).
-  const auto& loads = p.external_loads;
-  auto next_load = lo < hi ? std::lower_bound(loads.begin(), loads.end(), activeParticle(lo),
-                                              [](const auto& l, std::int32_t i) { return l.disc < i; })
-                           : loads.end();
+  addSharedBondTerms(lo, hi);
   for (long a = lo; a < hi; ++a) {
     const long q = activeParticle(a);
-    double fx = 0, fy = 0, tq = 0;
-    while (next_load != loads.end() && next_load->disc < q) ++next_load;
-    if (next_load != loads.end() && next_load->disc == q) {
-      fx = next_load->fx;
-      fy = next_load->fy;
-      tq = next_load->torque;
-    }
+    // The external load and the bonds' terms are in the sums already (bond phase).
+    double fx = p.fx[q], fy = p.fy[q], tq = p.torque[q];
     double dissipated = 0, friction = 0;
-    for (std::int32_t e = w_.bond_offset[q]; e < w_.bond_offset[q + 1]; ++e) {
-      const std::int32_t k = w_.bond_incidence[e] >> 1;
-      const bool is_j = w_.bond_incidence[e] & 1;
-      fx += is_j ? b.force_x[k] : -b.force_x[k];
-      fy += is_j ? b.force_y[k] : -b.force_y[k];
-      tq += is_j ? b.torque_j[k] : b.torque_i[k];
-      const double share = (partial && p.asleep[is_j ? b.i[k] : b.j[k]]) ? 1.0 : 0.5;
-      dissipated += share * b.dissipation_power[k] * dt;
+    // Only kStress: the disc stress (disc_stress.h) from the bonds' terms, the contacts' and
+    // the tool's, read by the next step's bond phase. Sleeping discs keep theirs.
+    FibreFrameStress stress{0, 0};
+    if (kStress) {
+      stress = {bond_stress_transverse_[q], bond_stress_shear_[q]};
+      bond_stress_transverse_[q] = bond_stress_shear_[q] = 0;
     }
     for (std::int32_t e = c.offset[q]; e < c.offset[q + 1]; ++e) {
       const std::int32_t o = c.incidence[e] >> 1;  // position among the touchable pairs
@@ -566,6 +629,17 @@ void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
           (partial && p.asleep[is_j ? c.i[c.touchable[o]] : c.j[c.touchable[o]]]) ? 1.0 : 0.5;
       dissipated += share * c.damping_power[o] * dt;
       friction += share * c.friction_work[o];
+      if (kStress && (c.force_x[o] != 0 || c.force_y[o] != 0)) {
+        // A contact acts mid-overlap, at arm_i along n from i and arm_j against n from j:
+        // both ends give -arm n (x) f_j.
+        const std::int32_t k = c.touchable[o], i = c.i[k], j = c.j[k];
+        const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
+        const double dist = std::sqrt(dx * dx + dy * dy);
+        const double overlap = p.radius[i] + p.radius[j] - dist;
+        const double arm = (is_j ? p.radius[j] : p.radius[i]) - 0.5 * overlap;
+        addFibrePlaneTerm(stress, Vec2(-arm * dx / dist, -arm * dy / dist),
+                          Vec2(c.force_x[o], c.force_y[o]), w_.fibre_direction);
+      }
     }
     if (damping > 0 && !p.clamped[q]) {
       const double inertia = 0.5 * p.mass[q] * p.radius[q] * p.radius[q];
@@ -582,6 +656,10 @@ void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
         fx += tool.candidate_fx[next_cand];
         fy += tool.candidate_fy[next_cand];
         tq += tool.candidate_torque[next_cand];
+        if (kStress)
+          addFibrePlaneTerm(stress, Vec2(tool.candidate_lever_x[next_cand], tool.candidate_lever_y[next_cand]),
+                            Vec2(tool.candidate_fx[next_cand], tool.candidate_fy[next_cand]),
+                            w_.fibre_direction);
       }
       ++next_cand;
     }
@@ -590,6 +668,11 @@ void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
     p.torque[q] = tq;
     p.damping_dissipated[q] += dissipated;
     p.friction_dissipated[q] += friction;
+    if (kStress) {
+      const double inv_volume = 1 / discCellVolume(p.radius[q], w_.thickness);
+      p.fibre_plane_normal_stress[q] = stress.transverse * inv_volume;
+      p.fibre_plane_shear_stress[q] = stress.shear * inv_volume;
+    }
     if (kick) {
       p.vx[q] += fx * p.inv_mass[q] * half;
       p.vy[q] += fy * p.inv_mass[q] * half;
@@ -702,16 +785,9 @@ EnergySnapshot Simulation::energy() const {
   }
   const BondArrays& b = w_.bonds;
   for (std::size_t k = 0; k < b.size(); ++k) {
-    e.fracture_dissipated += b.softening_dissipated[k];
     if (b.broken[k]) continue;
-    const auto i = b.i[k], j = b.j[k];
-    const BeamBondInput in{Vec2(p.x[j] - p.x[i], p.y[j] - p.y[i]), Vec2::Zero(), p.rotation[i],
-                           p.rotation[j], 0, 0, Vec2(b.rest_dir_x[k], b.rest_dir_y[k]),
-                           b.rest_length[k]};
-    const BeamSection& section = b.sections[b.type[k]];
-    const double damage =
-        softeningDamage(b.peak_failure_index[k], ruptureIndex(section, b.rest_length[k]));
-    e.bond += evaluateBeamBond(in, section, 0, damage).energy;
+    const auto bond = static_cast<std::int32_t>(k);
+    e.bond += evaluateBeamBond(bondInput(w_, bond), b.sections[b.type[k]], 0, bondDamage(b, bond)).energy;
   }
   const PairList& c = w_.pairs;
   for (std::size_t k = 0; k < c.size(); ++k) {
@@ -734,7 +810,7 @@ EnergySnapshot Simulation::energy() const {
   }
   e.damping_dissipated += tool_damping_dissipated_;
   e.friction_dissipated += tool_friction_dissipated_;
-  e.fracture_dissipated += fracture_dissipated_;
+  e.fracture_dissipated = softening_dissipated_ + fracture_dissipated_;
   e.tool_work = tool_work_;
   e.external_work = external_work_;
   e.outflow = outflow_.energy;

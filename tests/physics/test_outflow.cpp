@@ -120,7 +120,7 @@ TEST(Outflow, CutBondEnergyIsBookedAndMomentumIsConserved) {
   ASSERT_EQ(sim.applyOutflowBoundary(), 1);
   const OutflowAccount& out = sim.outflow();
   EXPECT_EQ(w.bonds.broken[0], 1);
-  EXPECT_EQ(w.bonds.failure_mode[0], static_cast<std::uint8_t>(FailureMode::Outflow));
+  EXPECT_EQ(w.bonds.failureMode(0), FailureMode::Outflow);
   EXPECT_EQ(p.bonds_broken[0] + p.bonds_broken[1], 0);  // not a failure
   EXPECT_NEAR(out.energy, kinetic + bond_energy, 1e-6 * bond_energy);
   EXPECT_NEAR(sim.energy().stored() + out.energy, stored_before, 1e-13 * stored_before);
