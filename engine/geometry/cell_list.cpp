@@ -4,21 +4,18 @@
 #include <cmath>
 
 namespace chipdem {
-namespace {
 
-bool close(const std::vector<double>& x, const std::vector<double>& y,
-           const std::vector<double>& r, std::int32_t a, std::int32_t b, double extra) {
+bool withinCutoff(const std::vector<double>& x, const std::vector<double>& y,
+                  const std::vector<double>& r, std::int32_t a, std::int32_t b, double extra) {
   const double dx = x[b] - x[a], dy = y[b] - y[a];
   const double reach = r[a] + r[b] + extra;
   return dx * dx + dy * dy < reach * reach;
 }
 
-}  // namespace
-
 std::vector<CandidatePair> findPairsLinkedCell(const std::vector<double>& x,
                                                const std::vector<double>& y,
                                                const std::vector<double>& radius,
-                                               double cutoff_extra) {
+                                               double cutoff_extra, const PairFilter& keep) {
   const std::size_t n = x.size();
   std::vector<CandidatePair> pairs;
   if (n < 2) return pairs;
@@ -54,12 +51,13 @@ std::vector<CandidatePair> findPairsLinkedCell(const std::vector<double>& x,
         for (std::int32_t k = start[c]; k < start[c + 1]; ++k) {
           const std::int32_t q = members[k];
           if (q > static_cast<std::int32_t>(p) &&
-              close(x, y, radius, static_cast<std::int32_t>(p), q, cutoff_extra))
+              withinCutoff(x, y, radius, static_cast<std::int32_t>(p), q, cutoff_extra))
             found.push_back(q);
         }
       }
     std::sort(found.begin(), found.end());
-    for (std::int32_t q : found) pairs.push_back({static_cast<std::int32_t>(p), q});
+    for (std::int32_t q : found)
+      if (!keep || keep(static_cast<std::int32_t>(p), q)) pairs.push_back({static_cast<std::int32_t>(p), q});
   }
   return pairs;
 }
@@ -72,7 +70,7 @@ std::vector<CandidatePair> findPairsBruteForce(const std::vector<double>& x,
   const auto n = static_cast<std::int32_t>(x.size());
   for (std::int32_t a = 0; a < n; ++a)
     for (std::int32_t b = a + 1; b < n; ++b)
-      if (close(x, y, radius, a, b, cutoff_extra)) pairs.push_back({a, b});
+      if (withinCutoff(x, y, radius, a, b, cutoff_extra)) pairs.push_back({a, b});
   return pairs;
 }
 

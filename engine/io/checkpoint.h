@@ -13,7 +13,7 @@
 
 namespace chipdem {
 
-inline constexpr long kCheckpointFormatVersion = 3;  // 2: sleep flags, active particle-steps; 3: disc stress
+inline constexpr long kCheckpointFormatVersion = 4;  // 2: sleep flags, active particle-steps; 3: disc stress; 4: no intact-bonded pairs in the pair list
 
 // A checkpoint that cannot be used: missing, truncated, corrupted, from another scene or
 // another version. The message names the file.

@@ -47,11 +47,18 @@ struct NormalResult {
 struct LinearDashpotNormal {
   static constexpr const char* name = "linear-dashpot";
   static NormalResult evaluate(const NormalInput& in, const ContactParams& p) {
-    const double elastic = normalSpringForce(in.overlap, p);
-    const double c = 2.0 * p.damping_ratio * std::sqrt(p.normal_stiffness * in.reduced_mass);
-    const double total = std::max(0.0, elastic + c * in.overlap_rate);
+    return evaluate(in.overlap, in.overlap_rate, dashpot(in.reduced_mass, p), p);
+  }
+  // The dashpot 2 alpha sqrt(K M_eq), N s/m: a pair list keeps it per pair.
+  static double dashpot(double reduced_mass, const ContactParams& p) {
+    return 2.0 * p.damping_ratio * std::sqrt(p.normal_stiffness * reduced_mass);
+  }
+  static NormalResult evaluate(double overlap, double overlap_rate, double dashpot,
+                               const ContactParams& p) {
+    const double elastic = normalSpringForce(overlap, p);
+    const double total = std::max(0.0, elastic + dashpot * overlap_rate);
     // The damping part is what the total adds to the spring, also when clipped at zero.
-    return {total, normalSpringEnergy(in.overlap, p), (total - elastic) * in.overlap_rate};
+    return {total, normalSpringEnergy(overlap, p), (total - elastic) * overlap_rate};
   }
 };
 

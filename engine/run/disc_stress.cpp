@@ -38,8 +38,7 @@ PlaneStress discStress(const World& w, std::int32_t q, long tool_candidate) {
     const std::int32_t o = c.incidence[e] >> 1;
     const bool is_j = c.incidence[e] & 1;
     if (c.force_x[o] == 0 && c.force_y[o] == 0) continue;
-    const std::int32_t k = c.touchable[o];
-    const std::int32_t i = c.i[k], j = c.j[k];
+    const std::int32_t i = c.i[o], j = c.j[o];
     const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
     const double dist = std::sqrt(dx * dx + dy * dy);
     const double overlap = p.radius[i] + p.radius[j] - dist;

@@ -34,6 +34,63 @@ void chunkOf(long n, int t, int threads, long& lo, long& hi) {
   hi = n * (t + 1) / threads;
 }
 
+// The forces of pairs pair(lo) .. pair(hi - 1) of this step into their outputs; returns the
+// largest overlap beyond `overlap_limit` times the smaller radius, m (0 when none is beyond).
+// One loop for the contact phase and for the pairs that join in a step, so that it is inlined
+// in both. The arrays' base pointers are locals: the stores cannot change them, so the loop
+// does not reload them.
+template <class PairAt>
+double pairContactForces(World& w, long lo, long hi, double dt, double overlap_limit, PairAt pair) {
+  const ParticleArrays& p = w.particles;
+  PairList& c = w.pairs;
+  const double *x = p.x.data(), *y = p.y.data(), *vx = p.vx.data(), *vy = p.vy.data();
+  const double *omega = p.omega.data(), *radius = p.radius.data(), *dashpot = c.dashpot.data();
+  const std::int32_t *pi = c.i.data(), *pj = c.j.data(), *bond = c.bond.data();
+  double *spring = c.spring.data(), *force_x = c.force_x.data(), *force_y = c.force_y.data();
+  double *torque_i = c.torque_i.data(), *torque_j = c.torque_j.data();
+  double *damping_power = c.damping_power.data(), *friction_work = c.friction_work.data();
+  double excess = 0;
+  for (long a = lo; a < hi; ++a) {
+    const long k = pair(a);
+    const std::int32_t i = pi[k], j = pj[k];
+    const Vec2 d(x[j] - x[i], y[j] - y[i]);
+    const double reach = radius[i] + radius[j];
+    const double dist_sq = d.squaredNorm();
+    if (dist_sq >= reach * reach) {
+      force_x[k] = force_y[k] = torque_i[k] = torque_j[k] = 0;
+      damping_power[k] = friction_work[k] = 0;
+      // Separation releases the tangential spring.
+      if (spring[k] != 0) {
+        friction_work[k] = 0.5 * w.contactLawFor(bond[k]).tangential_stiffness * spring[k] * spring[k];
+        spring[k] = 0;
+      }
+      continue;
+    }
+    const ContactParams& law = w.contactLawFor(bond[k]);
+    const double dist = std::sqrt(dist_sq);
+    const double overlap = reach - dist;
+    const Vec2 nrm = d / dist, tan = perp(nrm);
+    // Contact point mid-overlap: lever arms sum to the centre distance, so the pair's torques
+    // conserve angular momentum exactly.
+    const double arm_i = radius[i] - 0.5 * overlap, arm_j = radius[j] - 0.5 * overlap;
+    const Vec2 v_rel = Vec2(vx[j] - vx[i], vy[j] - vy[i]) - (omega[j] * arm_j + omega[i] * arm_i) * tan;
+    const NormalResult fn = Normal::evaluate(overlap, -v_rel.dot(nrm), dashpot[k], law);
+    const TangentialResult ft = Tangential::evaluate(spring[k], {v_rel.dot(tan), fn.force, dt}, law);
+    spring[k] = ft.spring;
+    const Vec2 f = fn.force * nrm + ft.force * tan;
+    force_x[k] = f.x();
+    force_y[k] = f.y();
+    torque_i[k] = -arm_i * ft.force;
+    torque_j[k] = -arm_j * ft.force;
+    damping_power[k] = fn.damping_power;
+    friction_work[k] = ft.friction_work;
+    // No division: the overlap is checked against the limit, and only a step beyond it looks
+    // for the worst pair (checkInvariants).
+    excess = std::max(excess, overlap - overlap_limit * std::min(radius[i], radius[j]));
+  }
+  return excess;
+}
+
 }  // namespace
 
 double EnergySnapshot::balanceError(double initial_stored) const {
@@ -101,7 +158,10 @@ void Simulation::restoreState(const SimulationState& s) {
     throw std::invalid_argument("sleep flags for " + std::to_string(w_.particles.asleep.size()) +
                                 " of " + std::to_string(n) + " particles");
   buildActiveSets(w_, active_);
-  rebuildContactIndex();  // the pairs' bonds as restored
+  w_.pairs.dashpot.resize(w_.pairs.size());  // derived, not stored
+  for (std::size_t k = 0; k < w_.pairs.size(); ++k)
+    w_.pairs.dashpot[k] = pairDashpot(w_.pairs.i[k], w_.pairs.j[k], w_.pairs.bond[k]);
+  rebuildGatherIndex();
   // The sleeping discs have not moved since they fell asleep: the same value the last pass or
   // list build left.
   sleeping_max_disp_sq_ = 0;
@@ -110,8 +170,7 @@ void Simulation::restoreState(const SimulationState& s) {
       const double dx = w_.particles.x[i] - x_at_build_[i], dy = w_.particles.y[i] - y_at_build_[i];
       sleeping_max_disp_sq_ = std::max(sleeping_max_disp_sq_, dx * dx + dy * dy);
     }
-  max_displacement_sq_ = 0;  // recomputed by the next drift before it is used
-  max_overlap_fraction_seen_ = 0;  // recomputed by the next contact phase
+  overlap_excess_ = 0;  // recomputed by the next contact phase
   last_broken_.clear();
   w_.pairs.resizeOutputs();
 }
@@ -121,12 +180,14 @@ void Simulation::sizeThreadScratch() {
   if (broken_by_thread_.size() < threads) broken_by_thread_.resize(threads);
   if (disp_by_thread_.size() < threads) disp_by_thread_.resize(threads);
   if (bad_by_thread_.size() < threads) bad_by_thread_.resize(threads);
-  if (worst_by_thread_.size() < threads) worst_by_thread_.resize(threads);
+  if (excess_by_thread_.size() < threads) excess_by_thread_.resize(threads);
 }
 
-// One parallel region per step: the team forks once and meets at four barriers (after the
-// drift, after the list update, after the bonds and the tool, after the contacts). Small
-// systems run without a team (kParallelMinParticles).
+// One parallel region per step: the team forks once and meets at two barriers, after the drift
+// and after the forces (bonds, contacts, tool), plus one after a list update and one after a
+// step that broke bonds. Every thread reads the same shared values at the same point to decide
+// whether there is a list update (or a broken bond, or a non-finite disc), so the whole team
+// takes the same branch. Small systems run without a team (kParallelMinParticles).
 void Simulation::step() {
   if (sleep_.enabled() && steps_ % sleep_.interval() == 0 &&
       sleep_.pass(w_, x_at_build_, y_at_build_, sleeping_max_disp_sq_))
@@ -134,28 +195,43 @@ void Simulation::step() {
   active_particle_steps_ += activeParticleCount();
   sizeThreadScratch();
   for (auto& events : broken_by_thread_) events.clear();
-  std::fill(worst_by_thread_.begin(), worst_by_thread_.end(), 0.0);
+  std::fill(excess_by_thread_.begin(), excess_by_thread_.end(), 0.0);
   std::exception_ptr failure;
   long first_bad = -1;
 #pragma omp parallel if (activeParticleCount() >= kParallelMinParticles)
   {
     const int t = omp_get_thread_num(), threads = omp_get_num_threads();
+    // Thread 0 moves the clock and the tool; nobody reads them before the barrier.
+    Vec2 tool_before;
+    if (t == 0) {
+      tool_before = w_.tool.position;
+      time_ += params_.time_step;
+      moveTool();
+    }
     driftChunk(t, threads);
 #pragma omp barrier
-#pragma omp single
-    {
-      try {
-        first_bad = finishDrift(threads);
-        if (first_bad < 0) {
-          moveTool();
-          updateNeighbourLists();
-          addExternalWork();
-        }
-      } catch (...) {
-        failure = std::current_exception();
+    const long bad = firstBadDisc(threads);
+    if (bad >= 0) {
+      if (t == 0) {
+        first_bad = bad;
+        w_.tool.position = tool_before;  // as it was: the step stops before the tool moves
       }
-    }  // implicit barrier: every thread sees first_bad and failure
-    if (first_bad < 0 && !failure) forcesInRegion(t, threads, true);
+    } else {
+      const double disp_sq = maxDisplacementSq(threads);
+      const ListUpdate update = listUpdateNeeded(disp_sq);
+      if (update.pairs || update.tool) {
+#pragma omp single
+        {
+          try {
+            updateNeighbourLists(update);
+          } catch (...) {
+            failure = std::current_exception();
+          }
+        }  // implicit barrier: every thread sees the new lists and failure
+      }
+      if (t == 0) addExternalWork();  // reads velocities, which the gather changes after a barrier
+      if (!failure) forcesInRegion(t, threads, true);
+    }
   }
   if (failure) std::rethrow_exception(failure);
   if (first_bad >= 0) {
@@ -173,26 +249,26 @@ void Simulation::step() {
 void Simulation::computeForces(bool kick) {
   sizeThreadScratch();
   for (auto& events : broken_by_thread_) events.clear();
-  std::fill(worst_by_thread_.begin(), worst_by_thread_.end(), 0.0);
+  std::fill(excess_by_thread_.begin(), excess_by_thread_.end(), 0.0);
 #pragma omp parallel if (activeParticleCount() >= kParallelMinParticles)
   forcesInRegion(omp_get_thread_num(), omp_get_num_threads(), kick);
   finishForces();
 }
 
 // Called by every thread of the team. The tool (sequential, few discs) runs on thread 0 beside
-// its share of the bonds; the contact phase needs the bonds' broken flags of this step.
+// its share of the bonds and contacts. No listed pair has an intact bond, so the contacts do
+// not wait for the bonds; the pairs of bonds broken in this step join the list after them.
 void Simulation::forcesInRegion(int t, int threads, bool kick) {
   bondChunk(t, threads);
+  contactChunk(t, threads);
   if (t == 0) computeToolForces();
 #pragma omp barrier
   bool broke = false;  // the same answer on every thread: the team takes the same branch
   for (int u = 0; u < threads; ++u) broke = broke || !broken_by_thread_[u].empty();
   if (broke) {
 #pragma omp single
-    rebuildContactIndex();  // a pair whose bond broke just now touches in this very step
+    addBrokenBondPairs();  // a pair whose bond broke just now touches in this very step
   }
-  contactChunk(t, threads);
-#pragma omp barrier
   gatherAndKickChunk(t, threads, kick);
   if (disc_stress_) discStressChunk(t, threads);  // read by the next step's bond phase
 }
@@ -240,45 +316,65 @@ void Simulation::driftChunk(int t, int threads) {
   bad_by_thread_[t] = first_bad;
 }
 
-long Simulation::finishDrift(int threads) {
-  double max_disp_sq = sleeping_max_disp_sq_;
+long Simulation::firstBadDisc(int threads) const {
   long first_bad = std::numeric_limits<long>::max();
-  for (int t = 0; t < threads; ++t) {
-    max_disp_sq = std::max(max_disp_sq, disp_by_thread_[t]);
-    first_bad = std::min(first_bad, bad_by_thread_[t]);
-  }
-  time_ += params_.time_step;
-  max_displacement_sq_ = max_disp_sq;
+  for (int t = 0; t < threads; ++t) first_bad = std::min(first_bad, bad_by_thread_[t]);
   return first_bad == std::numeric_limits<long>::max() ? -1 : first_bad;
+}
+
+double Simulation::maxDisplacementSq(int threads) const {
+  double max_disp_sq = sleeping_max_disp_sq_;
+  for (int t = 0; t < threads; ++t) max_disp_sq = std::max(max_disp_sq, disp_by_thread_[t]);
+  return max_disp_sq;
 }
 
 void Simulation::moveTool() {
   if (w_.tool.shape) w_.tool.position += w_.tool.velocity * params_.time_step;
 }
 
-void Simulation::updateNeighbourLists() {
+// A disc or the tool has moved half the skin since the last build (after the drift).
+Simulation::ListUpdate Simulation::listUpdateNeeded(double max_disp_sq) const {
   const double half_skin = 0.5 * params_.skin;
-  const bool particles_moved = max_displacement_sq_ > half_skin * half_skin;
-  if (particles_moved) rebuildPairs();
+  const bool particles_moved = max_disp_sq > half_skin * half_skin;
   const bool tool_moved =
       (w_.tool.position - w_.tool.position_at_candidates).squaredNorm() > half_skin * half_skin;
-  if (particles_moved || tool_moved) rebuildToolCandidates();
+  return {particles_moved, particles_moved || tool_moved};
+}
+
+void Simulation::updateNeighbourLists(ListUpdate update) {
+  if (update.pairs) rebuildPairs();
+  if (update.tool) rebuildToolCandidates();
+}
+
+double Simulation::pairDashpot(std::int32_t a, std::int32_t b, std::int32_t bond) const {
+  return Normal::dashpot(pairReducedMass(w_.particles.mass[a], w_.particles.mass[b]), w_.contactLawFor(bond));
+}
+
+// The bond joining a and b that is still intact, or else the last broken one, or -1.
+std::int32_t Simulation::bondBetween(std::int32_t a, std::int32_t b) const {
+  std::int32_t found = -1;
+  for (std::int32_t e = w_.bond_offset[a]; e < w_.bond_offset[a + 1]; ++e) {
+    const std::int32_t bond = w_.bond_incidence[e] >> 1;
+    if (w_.bonds.i[bond] != b && w_.bonds.j[bond] != b) continue;
+    if (!w_.bonds.broken[bond]) return bond;
+    found = bond;
+  }
+  return found;
 }
 
 void Simulation::rebuildPairs() {
   const ParticleArrays& p = w_.particles;
   PairList& old = w_.pairs;
-  // Peak memory: only the old list's pairs and springs are needed from here on (the rest is
-  // rebuilt by rebuildContactIndex), and the finder's list goes once copied.
-  old.touchable = {};
-  old.offset = {};
-  old.incidence = {};
-  for (auto* v : {&old.force_x, &old.force_y, &old.torque_i, &old.torque_j, &old.damping_power,
-                  &old.friction_work})
-    *v = {};
+  // Peak memory: only the old list's pairs and springs are needed from here on, and the
+  // finder's list goes once copied.
+  old.releaseOutputs();
   PairList next;
   {
-    const auto found = findPairsLinkedCell(p.x, p.y, p.radius, params_.skin);
+    // Bonded pairs never touch: they join the list when their bond breaks.
+    const auto found = findPairsLinkedCell(p.x, p.y, p.radius, params_.skin, [this](std::int32_t a, std::int32_t b) {
+      const std::int32_t bond = bondBetween(a, b);
+      return bond < 0 || w_.bonds.broken[bond];
+    });
     next.i.resize(found.size());
     next.j.resize(found.size());
     for (std::size_t k = 0; k < found.size(); ++k) {
@@ -286,50 +382,97 @@ void Simulation::rebuildPairs() {
       next.j[k] = found[k].j;
     }
   }
-  next.bond.assign(next.size(), -1);
+  next.bond.resize(next.size());
   next.spring.assign(next.size(), 0.0);
   std::size_t o = 0;
   for (std::size_t k = 0; k < next.size(); ++k) {
     const auto a = next.i[k], b = next.j[k];
     while (o < old.size() && (old.i[o] < a || (old.i[o] == a && old.j[o] < b))) ++o;
     if (o < old.size() && old.i[o] == a && old.j[o] == b) next.spring[k] = old.spring[o];
-    for (std::int32_t e = w_.bond_offset[a]; e < w_.bond_offset[a + 1]; ++e) {
-      const std::int32_t bond = w_.bond_incidence[e] >> 1;
-      if (w_.bonds.i[bond] == b || w_.bonds.j[bond] == b) next.bond[k] = bond;
-    }
+    next.bond[k] = bondBetween(a, b);
   }
+  next.dashpot.resize(next.size());
+  for (std::size_t k = 0; k < next.size(); ++k) next.dashpot[k] = pairDashpot(next.i[k], next.j[k], next.bond[k]);
   w_.pairs = std::move(next);
-  rebuildContactIndex();
   x_at_build_ = p.x;
   y_at_build_ = p.y;
+  w_.pairs.resizeOutputs();  // rewritten by every contact phase before the gather reads them
+  rebuildGatherIndex();
   sleeping_max_disp_sq_ = 0;
   ++list_builds_;
 }
 
-// The pairs that can touch (no intact bond) and their gather index; after a list build and
-// after a step that broke bonds. Bonded pairs never touch, so the contact phase and the gather
-// skip them without looking.
-void Simulation::rebuildContactIndex() {
-  PairList& c = w_.pairs;
+// The pairs of the bonds broken in this step join the list where the last list build would
+// have listed them (closer than the cut-off at the build positions), with no spring yet; in
+// the same step, since a bond broken in compression hands its force on to the contact.
+void Simulation::addBrokenBondPairs() {
   const BondArrays& b = w_.bonds;
+  added_.clear();
+  for (const auto& events : broken_by_thread_)
+    for (const BreakRecord& e : events) {
+      const std::int32_t lo = std::min(b.i[e.bond], b.j[e.bond]), hi = std::max(b.i[e.bond], b.j[e.bond]);
+      const std::int32_t bond = bondBetween(lo, hi);  // another bond may still join them
+      if (b.broken[bond] && withinCutoff(x_at_build_, y_at_build_, w_.particles.radius, lo, hi, params_.skin))
+        added_.push_back({lo, hi});
+    }
+  if (added_.empty()) return;
+  std::sort(added_.begin(), added_.end(),
+            [](const CandidatePair& u, const CandidatePair& v) { return u.i < v.i || (u.i == v.i && u.j < v.j); });
+  added_.erase(std::unique(added_.begin(), added_.end(),
+                           [](const CandidatePair& u, const CandidatePair& v) { return u.i == v.i && u.j == v.j; }),
+               added_.end());
+  PairList& c = w_.pairs;
+  const std::size_t n_old = c.size(), n_new = n_old + added_.size();
+  std::vector<double>* outputs[] = {&c.force_x, &c.force_y, &c.torque_i, &c.torque_j, &c.damping_power,
+                                    &c.friction_work};
+  for (auto* v : {&c.i, &c.j, &c.bond}) v->resize(n_new);
+  c.spring.resize(n_new);
+  c.dashpot.resize(n_new);
+  for (auto* v : outputs) v->resize(n_new);
+  // Merge from the back, in place; this step's outputs move with their pairs.
+  std::size_t from = n_old, add = added_.size(), to = n_new;
+  double excess = 0;
+  while (add > 0) {
+    const CandidatePair& q = added_[add - 1];
+    --to;
+    if (from > 0 && (c.i[from - 1] > q.i || (c.i[from - 1] == q.i && c.j[from - 1] > q.j))) {
+      --from;
+      c.i[to] = c.i[from];
+      c.j[to] = c.j[from];
+      c.bond[to] = c.bond[from];
+      c.spring[to] = c.spring[from];
+      c.dashpot[to] = c.dashpot[from];
+      for (auto* v : outputs) (*v)[to] = (*v)[from];
+    } else {
+      --add;
+      c.i[to] = q.i;
+      c.j[to] = q.j;
+      c.bond[to] = bondBetween(q.i, q.j);
+      c.spring[to] = 0;
+      c.dashpot[to] = pairDashpot(q.i, q.j, c.bond[to]);
+      excess = std::max(excess, pairContact(to));
+    }
+  }
+  excess_by_thread_[0] = std::max(excess_by_thread_[0], excess);  // a maximum: any order
+  rebuildGatherIndex();
+}
+
+// The gather index of the pairs; after a list build and after a step that broke bonds.
+void Simulation::rebuildGatherIndex() {
+  PairList& c = w_.pairs;
   const std::size_t n = w_.particles.size();
-  c.touchable.clear();
-  for (std::size_t k = 0; k < c.size(); ++k)
-    if (c.bond[k] < 0 || b.broken[c.bond[k]]) c.touchable.push_back(static_cast<std::int32_t>(k));
   c.offset.assign(n + 1, 0);
-  for (const std::int32_t k : c.touchable) {
+  for (std::size_t k = 0; k < c.size(); ++k) {
     ++c.offset[c.i[k] + 1];
     ++c.offset[c.j[k] + 1];
   }
   for (std::size_t q = 0; q < n; ++q) c.offset[q + 1] += c.offset[q];
   c.incidence.resize(c.offset[n]);
   index_fill_.assign(c.offset.begin(), c.offset.end() - 1);
-  for (std::size_t o = 0; o < c.touchable.size(); ++o) {
-    const std::int32_t k = c.touchable[o];
-    c.incidence[index_fill_[c.i[k]]++] = static_cast<std::int32_t>(2 * o);
-    c.incidence[index_fill_[c.j[k]]++] = static_cast<std::int32_t>(2 * o + 1);
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    c.incidence[index_fill_[c.i[k]]++] = static_cast<std::int32_t>(2 * k);
+    c.incidence[index_fill_[c.j[k]]++] = static_cast<std::int32_t>(2 * k + 1);
   }
-  c.resizeOutputs();  // rewritten by every contact phase before the gather reads them
   buildActivePairs(w_, active_);
 }
 
@@ -443,60 +586,26 @@ void Simulation::finishForces() {
       ++w_.particles.bonds_broken[b.j[e.bond]];
       last_broken_.push_back({e.bond, now});
     }
-  double worst = tool_worst_overlap_;
-  for (const double v : worst_by_thread_) worst = std::max(worst, v);
-  max_overlap_fraction_seen_ = worst;
+  double excess = tool_overlap_excess_;
+  for (const double v : excess_by_thread_) excess = std::max(excess, v);
+  overlap_excess_ = excess;
+}
+
+double Simulation::pairContact(long k) {
+  return pairContactForces(w_, k, k + 1, params_.time_step, params_.max_overlap_fraction,
+                           [](long a) { return a; });
 }
 
 void Simulation::contactChunk(int t, int threads) {
-  const ParticleArrays& p = w_.particles;
-  PairList& c = w_.pairs;
-  const double dt = params_.time_step;
-  const long n = static_cast<long>(active_.all ? c.touchable.size() : active_.pairs.size());
+  const long n = static_cast<long>(active_.all ? w_.pairs.size() : active_.pairs.size());
   long lo, hi;
   chunkOf(n, t, threads, lo, hi);
-  double worst = 0;
-  for (long a = lo; a < hi; ++a) {
-    // o: position among the touchable pairs (the outputs' index); k: the pair (its spring).
-    const long o = active_.all ? a : active_.pairs[a];
-    const long k = c.touchable[o];
-    c.force_x[o] = c.force_y[o] = c.torque_i[o] = c.torque_j[o] = 0;
-    c.damping_power[o] = c.friction_work[o] = 0;
-    const ContactParams& law = w_.contactLawFor(c.bond[k]);
-    const std::int32_t i = c.i[k], j = c.j[k];
-    const Vec2 d(p.x[j] - p.x[i], p.y[j] - p.y[i]);
-    const double reach = p.radius[i] + p.radius[j];
-    const double dist_sq = d.squaredNorm();
-    if (dist_sq >= reach * reach) {
-      // Separation releases the tangential spring.
-      if (c.spring[k] != 0) {
-        c.friction_work[o] = 0.5 * law.tangential_stiffness * c.spring[k] * c.spring[k];
-        c.spring[k] = 0;
-      }
-      continue;
-    }
-    const double dist = std::sqrt(dist_sq);
-    const double overlap = reach - dist;
-    worst = std::max(worst, overlap / std::min(p.radius[i], p.radius[j]));
-    const Vec2 nrm = d / dist, tan = perp(nrm);
-    // Contact point mid-overlap: lever arms sum to the centre distance, so the pair's torques
-    // conserve angular momentum exactly.
-    const double arm_i = p.radius[i] - 0.5 * overlap, arm_j = p.radius[j] - 0.5 * overlap;
-    const Vec2 v_rel = Vec2(p.vx[j] - p.vx[i], p.vy[j] - p.vy[i]) -
-                       (p.omega[j] * arm_j + p.omega[i] * arm_i) * tan;
-    const NormalResult fn = Normal::evaluate(
-        {overlap, -v_rel.dot(nrm), pairReducedMass(p.mass[i], p.mass[j])}, law);
-    const TangentialResult ft = Tangential::evaluate(c.spring[k], {v_rel.dot(tan), fn.force, dt}, law);
-    c.spring[k] = ft.spring;
-    const Vec2 f = fn.force * nrm + ft.force * tan;
-    c.force_x[o] = f.x();
-    c.force_y[o] = f.y();
-    c.torque_i[o] = -arm_i * ft.force;
-    c.torque_j[o] = -arm_j * ft.force;
-    c.damping_power[o] = fn.damping_power;
-    c.friction_work[o] = ft.friction_work;
-  }
-  worst_by_thread_[t] = worst;
+  const double dt = params_.time_step;
+  const std::vector<std::int32_t>& awake = active_.pairs;
+  const double limit = params_.max_overlap_fraction;
+  excess_by_thread_[t] =
+      active_.all ? pairContactForces(w_, lo, hi, dt, limit, [](long a) { return a; })
+                  : pairContactForces(w_, lo, hi, dt, limit, [&](long a) { return awake[a]; });
 }
 
 void Simulation::gatherAndKickChunk(int t, int threads, bool kick) {
@@ -545,13 +654,13 @@ void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
       dissipated += share * b.dissipation_power[k] * dt;
     }
     for (std::int32_t e = c.offset[q]; e < c.offset[q + 1]; ++e) {
-      const std::int32_t o = c.incidence[e] >> 1;  // position among the touchable pairs
+      const std::int32_t o = c.incidence[e] >> 1;  // the pair
       const bool is_j = c.incidence[e] & 1;
       fx += is_j ? c.force_x[o] : -c.force_x[o];
       fy += is_j ? c.force_y[o] : -c.force_y[o];
       tq += is_j ? c.torque_j[o] : c.torque_i[o];
       const double share =
-          (partial && p.asleep[is_j ? c.i[c.touchable[o]] : c.j[c.touchable[o]]]) ? 1.0 : 0.5;
+          (partial && p.asleep[is_j ? c.i[o] : c.j[o]]) ? 1.0 : 0.5;
       dissipated += share * c.damping_power[o] * dt;
       friction += share * c.friction_work[o];
     }
@@ -598,12 +707,12 @@ void Simulation::addExternalWork() {
 void Simulation::computeToolForces() {
   ToolState& tool = w_.tool;
   tool.force_on_tool = Vec2::Zero();
-  tool_worst_overlap_ = 0;
+  tool_overlap_excess_ = 0;
   if (!tool.shape) return;
   const ParticleArrays& p = w_.particles;
   const double dt = params_.time_step;
   const ContactParams& law = tool.contact;
-  double worst = 0;
+  double excess = 0;
   const std::size_t nc = tool.candidates.size();
   tool.candidate_fx.resize(nc);
   tool.candidate_fy.resize(nc);
@@ -623,7 +732,7 @@ void Simulation::computeToolForces() {
       tool.spring[i] = 0;
       continue;
     }
-    worst = std::max(worst, overlap / p.radius[i]);
+    excess = std::max(excess, overlap - params_.max_overlap_fraction * p.radius[i]);
     const Vec2 nrm = prox.normal, tan = perp(nrm);
     const double arm = p.radius[i] - overlap;  // contact point on the tool's surface
     const Vec2 v_rel = Vec2(p.vx[i], p.vy[i]) - p.omega[i] * arm * tan - tool.velocity;
@@ -645,18 +754,17 @@ void Simulation::computeToolForces() {
     tool_friction_dissipated_ += ft.friction_work;
     if (prox.on_contour) tool.contour.add(prox.contour_s, fn.force, ft.force, ft.friction_work, dt);
   }
-  tool_worst_overlap_ = worst;
+  tool_overlap_excess_ = excess;
 }
 
 void Simulation::checkInvariants() {
-  if (max_overlap_fraction_seen_ <= params_.max_overlap_fraction) return;
+  if (overlap_excess_ <= 0) return;
   // Find the worst particle only now (rare): scan pairs and tool contacts in order.
   const ParticleArrays& p = w_.particles;
   long worst_particle = -1, worst_partner = -1;  // partner -2: the tool
   double worst = 0;
   for (std::size_t k = 0; k < w_.pairs.size(); ++k) {
     const auto i = w_.pairs.i[k], j = w_.pairs.j[k];
-    if (w_.pairs.bond[k] >= 0 && !w_.bonds.broken[w_.pairs.bond[k]]) continue;
     const double ov = (p.radius[i] + p.radius[j] - std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i])) /
                       std::min(p.radius[i], p.radius[j]);
     if (ov > worst) { worst = ov; worst_particle = i; worst_partner = j; }
@@ -669,7 +777,7 @@ void Simulation::checkInvariants() {
       if (ov > worst) { worst = ov; worst_particle = i; worst_partner = -2; }
     }
   std::ostringstream s;
-  s << "overlap of " << max_overlap_fraction_seen_ << " radii with "
+  s << "overlap of " << worst << " radii with "
     << (worst_partner == -2 ? std::string("the tool") : "particle " + std::to_string(worst_partner))
     << " exceeds numerics.max_overlap_fraction = " << params_.max_overlap_fraction
     << " (contact too soft for the load, or time step too large)";
@@ -703,7 +811,6 @@ EnergySnapshot Simulation::energy() const {
   }
   const PairList& c = w_.pairs;
   for (std::size_t k = 0; k < c.size(); ++k) {
-    if (c.bond[k] >= 0 && !b.broken[c.bond[k]]) continue;
     const ContactParams& law = w_.contactLawFor(c.bond[k]);
     const auto i = c.i[k], j = c.j[k];
     const double overlap = p.radius[i] + p.radius[j] - std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);

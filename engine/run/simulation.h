@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/geometry/cell_list.h"
 #include "engine/run/sleep.h"
 #include "engine/run/world.h"
 
@@ -71,9 +72,14 @@ class Simulation {
   // Phases; the *Chunk ones run on every thread of the step's one parallel region, each on
   // its contiguous share of the (awake) elements.
   void driftChunk(int t, int threads);
-  long finishDrift(int threads);  // first non-finite disc, or -1
+  long firstBadDisc(int threads) const;  // first non-finite disc after the drift, or -1
+  double maxDisplacementSq(int threads) const;  // since the last list build
   void moveTool();
-  void updateNeighbourLists();
+  struct ListUpdate {
+    bool pairs, tool;
+  };
+  ListUpdate listUpdateNeeded(double max_disp_sq) const;
+  void updateNeighbourLists(ListUpdate update);
   void addExternalWork();
   void bondChunk(int t, int threads);
   void computeToolForces();
@@ -90,7 +96,11 @@ class Simulation {
 
   void rebuildPairs();
   void rebuildToolCandidates();
-  void rebuildContactIndex();
+  void rebuildGatherIndex();
+  void addBrokenBondPairs();
+  double pairContact(long k);
+  std::int32_t bondBetween(std::int32_t a, std::int32_t b) const;
+  double pairDashpot(std::int32_t a, std::int32_t b, std::int32_t bond) const;
   long activeParticleCount() const {
     return active_.all ? static_cast<long>(w_.particles.size()) : static_cast<long>(active_.particles.size());
   }
@@ -103,19 +113,20 @@ class Simulation {
   long steps_ = 0;
   long list_builds_ = 0;
   std::vector<double> x_at_build_, y_at_build_;
-  double max_displacement_sq_ = 0;
   std::vector<BrokenBondEvent> last_broken_;
   struct BreakRecord {
     std::int32_t bond;
     double released_energy;  // J
   };
   std::vector<std::vector<BreakRecord>> broken_by_thread_;
-  std::vector<double> disp_by_thread_, worst_by_thread_;  // per-thread maxima of the step
+  // Per-thread maxima of the step: displacement since the list build (squared), overlap
+  // beyond max_overlap_fraction of the smaller radius (m).
+  std::vector<double> disp_by_thread_, excess_by_thread_;
   std::vector<long> bad_by_thread_;
-  double tool_worst_overlap_ = 0;
+  double tool_overlap_excess_ = 0;  // m
   std::vector<std::int32_t> index_fill_;  // scratch of rebuildContactIndex
-  double max_overlap_fraction_seen_ = 0;
-  long max_overlap_particle_ = -1;
+  std::vector<CandidatePair> added_;      // scratch of addBrokenBondPairs
+  double overlap_excess_ = 0;  // of the last step, m
   // Energy accounts not held per particle.
   double fracture_dissipated_ = 0, tool_work_ = 0, external_work_ = 0;
   double tool_friction_dissipated_ = 0, tool_damping_dissipated_ = 0;

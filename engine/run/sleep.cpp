@@ -137,10 +137,8 @@ void buildActivePairs(const World& w, ActiveSets& a) {
   if (a.all) return;
   const ParticleArrays& p = w.particles;
   const PairList& c = w.pairs;
-  for (std::size_t o = 0; o < c.touchable.size(); ++o) {
-    const std::int32_t k = c.touchable[o];
-    if (!p.asleep[c.i[k]] || !p.asleep[c.j[k]]) a.pairs.push_back(static_cast<std::int32_t>(o));
-  }
+  for (std::size_t k = 0; k < c.size(); ++k)
+    if (!p.asleep[c.i[k]] || !p.asleep[c.j[k]]) a.pairs.push_back(static_cast<std::int32_t>(k));
 }
 
 }  // namespace chipdem

@@ -191,7 +191,7 @@ TEST(Checkpoint, DamagedCheckpointIsRefusedNamingTheFile) {
     EXPECT_NE(at, HADDR_UNDEF) << dataset;
     return static_cast<std::uintmax_t>(at);
   };
-  for (std::uintmax_t at : {std::uintmax_t{0}, rawOffset("particles/vx") + 16, rawOffset("pairs/spring")}) {
+  for (std::uintmax_t at : {std::uintmax_t{0}, rawOffset("particles/vx") + 16, rawOffset("simulation/x_at_build")}) {
     fs::copy_file(saved, path, fs::copy_options::overwrite_existing);
     std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
     f.seekp(static_cast<std::streamoff>(at));

@@ -55,5 +55,21 @@ TEST(LinkedCell, MatchesBruteForceWithFarOutliers) {
   EXPECT_FALSE(pairs.empty());
 }
 
+TEST(LinkedCell, FilterDropsExactlyThePairsItRejects) {
+  // The pair list leaves bonded pairs out through the filter: the rest must be untouched.
+  const Packing p = randomPacking(1200, 1e-3, 3e-6, 1e-5, 4);
+  const auto keep = [](std::int32_t i, std::int32_t j) { return (i + 3 * j) % 5 != 0; };
+  const auto filtered = findPairsLinkedCell(p.x, p.y, p.r, 2e-6, keep);
+  std::vector<CandidatePair> expected;
+  for (const CandidatePair& q : findPairsBruteForce(p.x, p.y, p.r, 2e-6))
+    if (keep(q.i, q.j)) expected.push_back(q);
+  ASSERT_FALSE(expected.empty());
+  ASSERT_EQ(filtered.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    EXPECT_EQ(filtered[k].i, expected[k].i);
+    EXPECT_EQ(filtered[k].j, expected[k].j);
+  }
+}
+
 }  // namespace
 }  // namespace chipdem

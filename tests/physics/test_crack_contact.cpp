@@ -77,5 +77,38 @@ TEST(CrackContact, CompressiveFailureHandsOnTheBondsEnergy) {
   EXPECT_NEAR(sim.energy().fracture_dissipated, 0.0, 2e-3 * energy);
 }
 
+TEST(CrackContact, ThePairJoinsTheContactListInTheStepItsBondBreaks) {
+  // The pair list leaves out bonded pairs; the crack face must push in the very step the bond
+  // fails, with the crack law's spring at that step's overlap.
+  // Closing fast enough to reach 1.05 of the compressive failure strain, as above.
+  const double knee = 250e6 / 4e9 * kD, k_bond = 4e9 * kD, delta0 = 0.9 * knee;
+  World w = compressedPair(delta0 / kD);
+  const double m_eq = 0.5 * w.particles.mass[0];
+  const double closing = std::sqrt(k_bond * (1.05 * 1.05 - 0.9 * 0.9) * knee * knee / m_eq);
+  w.particles.vx[0] = 0.5 * closing;
+  w.particles.vx[1] = -0.5 * closing;
+  SimulationParams params;
+  params.time_step = 0.2 * criticalTimeStep(w).time_step;
+  params.skin = 0.1 * kD;
+  params.max_overlap_fraction = 1;
+  omp_set_num_threads(1);
+  Simulation sim(w, params);
+  int steps = 0;
+  for (; steps < 20000 && !w.bonds.broken[0]; ++steps) {
+    ASSERT_EQ(w.pairs.size(), 0u) << "a bonded pair in the contact list, step " << steps;
+    sim.step();
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  ASSERT_TRUE(w.bonds.broken[0]);
+  ASSERT_EQ(w.bonds.failure_mode[0], static_cast<std::uint8_t>(FailureMode::Compressive));
+  ASSERT_EQ(w.pairs.size(), 1u);
+  EXPECT_EQ(w.pairs.bond[0], 0);
+  const double overlap = kD - (w.particles.x[1] - w.particles.x[0]);
+  ASSERT_GT(overlap, 0);
+  // Undamped, head-on: the force on disc 1 is the crack spring's, along +x (away from disc 0).
+  EXPECT_DOUBLE_EQ(w.pairs.force_x[0],
+                   normalSpringForce(overlap, w.crack_contact[static_cast<int>(BondType::Matrix)]));
+}
+
 }  // namespace
 }  // namespace chipdem
