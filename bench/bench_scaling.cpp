@@ -5,6 +5,7 @@
 // Usage: chipdem_bench_scaling N [steps] [threads]   (one size per process: peak RSS is per run)
 #include <omp.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -22,6 +23,16 @@ double peakResidentBytes() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss * 1024.0;  // Linux reports KiB
+}
+
+// Resident now (the setup's temporaries may have been returned to the system).
+double currentResidentBytes() {
+  long pages = 0, resident = 0;
+  if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE));
 }
 
 }  // namespace
@@ -46,6 +57,7 @@ int main(int argc, char** argv) {
                    "numerics.threads=" + std::to_string(threads)};
   const SceneSpec scene = loadScene(src);
   CuttingSetup setup = buildCuttingSetup(scene);
+  const double setup_peak = peakResidentBytes();  // the specimen built, no step yet
   omp_set_num_threads(threads);
   Simulation sim(setup.world, setup.params);
   for (int k = 0; k < 50; ++k) sim.step();  // settle the first contact and list builds
@@ -54,8 +66,9 @@ int main(int argc, char** argv) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double n = static_cast<double>(setup.world.particles.size());
   std::printf("particles %.0f bonds %zu threads %d steps %ld: %.1f ns/particle-step, %.2f M particle-steps/s, "
-              "peak RSS %.0f bytes/particle\n",
+              "peak RSS %.0f bytes/particle (%.0f before the simulation, %.0f resident after the steps)\n",
               n, setup.world.bonds.size(), threads, steps, seconds / (n * steps) * 1e9,
-              n * steps / seconds / 1e6, peakResidentBytes() / n);
+              n * steps / seconds / 1e6, peakResidentBytes() / n, setup_peak / n,
+              currentResidentBytes() / n);
   return 0;
 }

@@ -24,7 +24,7 @@ bool discStressNeeded(const World& w);
 
 double discCellVolume(double radius, double thickness);
 
-// The stress of disc q from this step's bond outputs, touchable-pair outputs and (tool_candidate
+// The stress of disc q from this step's bond outputs, pair outputs and (tool_candidate
 // >= 0: its index among the tool's candidates) the tool's force, at the current positions.
 PlaneStress discStress(const World& w, std::int32_t q, long tool_candidate);
 

@@ -22,7 +22,7 @@ struct ActiveSets {
   bool all = true;
   std::vector<std::int32_t> particles;  // awake discs, ascending
   std::vector<std::int32_t> bonds;      // intact bonds with an awake end, ascending
-  std::vector<std::int32_t> pairs;      // positions in PairList::touchable of those with an awake end, ascending
+  std::vector<std::int32_t> pairs;      // the pairs (PairList) with an awake end, ascending
 };
 
 // Decides who sleeps. The pass runs every interval() steps (before the step's drift).
