@@ -22,6 +22,7 @@ struct PairList {
   // The gather index: for particle p, entries [offset[p], offset[p+1]) of `incidence`, each
   // 2*k + (0 if p is i, 1 if p is j), k the pair.
   std::vector<std::int32_t> offset, incidence;
+  bool has_cracks = false;  // some pair has a bond (broken): not every pair has the particles' law
 
   std::size_t size() const { return i.size(); }
   void resizeOutputs();

@@ -38,8 +38,9 @@ void chunkOf(long n, int t, int threads, long& lo, long& hi) {
 // largest overlap beyond `overlap_limit` times the smaller radius, m (0 when none is beyond).
 // One loop for the contact phase and for the pairs that join in a step, so that it is inlined
 // in both. The arrays' base pointers are locals: the stores cannot change them, so the loop
-// does not reload them.
-template <class PairAt>
+// does not reload them. Without crack-face pairs (`cracks` false: no listed pair has a bond)
+// every pair has the particles' law, read once.
+template <bool cracks, class PairAt>
 double pairContactForces(World& w, long lo, long hi, double dt, double overlap_limit, PairAt pair) {
   const ParticleArrays& p = w.particles;
   PairList& c = w.pairs;
@@ -49,6 +50,10 @@ double pairContactForces(World& w, long lo, long hi, double dt, double overlap_l
   double *spring = c.spring.data(), *force_x = c.force_x.data(), *force_y = c.force_y.data();
   double *torque_i = c.torque_i.data(), *torque_j = c.torque_j.data();
   double *damping_power = c.damping_power.data(), *friction_work = c.friction_work.data();
+  const ContactParams particle_law = w.particle_contact;
+  const auto lawOf = [&](long k) -> const ContactParams& {
+    return cracks ? w.contactLawFor(bond[k]) : particle_law;
+  };
   double excess = 0;
   for (long a = lo; a < hi; ++a) {
     const long k = pair(a);
@@ -61,12 +66,12 @@ double pairContactForces(World& w, long lo, long hi, double dt, double overlap_l
       damping_power[k] = friction_work[k] = 0;
       // Separation releases the tangential spring.
       if (spring[k] != 0) {
-        friction_work[k] = 0.5 * w.contactLawFor(bond[k]).tangential_stiffness * spring[k] * spring[k];
+        friction_work[k] = 0.5 * lawOf(k).tangential_stiffness * spring[k] * spring[k];
         spring[k] = 0;
       }
       continue;
     }
-    const ContactParams& law = w.contactLawFor(bond[k]);
+    const ContactParams& law = lawOf(k);
     const double dist = std::sqrt(dist_sq);
     const double overlap = reach - dist;
     const Vec2 nrm = d / dist, tan = perp(nrm);
@@ -473,6 +478,7 @@ void Simulation::rebuildGatherIndex() {
     c.incidence[index_fill_[c.i[k]]++] = static_cast<std::int32_t>(2 * k);
     c.incidence[index_fill_[c.j[k]]++] = static_cast<std::int32_t>(2 * k + 1);
   }
+  c.has_cracks = std::any_of(c.bond.begin(), c.bond.end(), [](std::int32_t b) { return b >= 0; });
   buildActivePairs(w_, active_);
 }
 
@@ -592,8 +598,8 @@ void Simulation::finishForces() {
 }
 
 double Simulation::pairContact(long k) {
-  return pairContactForces(w_, k, k + 1, params_.time_step, params_.max_overlap_fraction,
-                           [](long a) { return a; });
+  return pairContactForces<true>(w_, k, k + 1, params_.time_step, params_.max_overlap_fraction,
+                                 [](long a) { return a; });
 }
 
 void Simulation::contactChunk(int t, int threads) {
@@ -603,9 +609,15 @@ void Simulation::contactChunk(int t, int threads) {
   const double dt = params_.time_step;
   const std::vector<std::int32_t>& awake = active_.pairs;
   const double limit = params_.max_overlap_fraction;
-  excess_by_thread_[t] =
-      active_.all ? pairContactForces(w_, lo, hi, dt, limit, [](long a) { return a; })
-                  : pairContactForces(w_, lo, hi, dt, limit, [&](long a) { return awake[a]; });
+  const auto all = [](long a) { return a; };
+  const auto some = [&](long a) { return static_cast<long>(awake[a]); };
+  double& excess = excess_by_thread_[t];
+  if (w_.pairs.has_cracks)
+    excess = active_.all ? pairContactForces<true>(w_, lo, hi, dt, limit, all)
+                         : pairContactForces<true>(w_, lo, hi, dt, limit, some);
+  else
+    excess = active_.all ? pairContactForces<false>(w_, lo, hi, dt, limit, all)
+                         : pairContactForces<false>(w_, lo, hi, dt, limit, some);
 }
 
 void Simulation::gatherAndKickChunk(int t, int threads, bool kick) {
