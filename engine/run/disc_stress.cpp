@@ -12,10 +12,6 @@ bool discStressNeeded(const World& w) {
   return false;
 }
 
-double discCellVolume(double radius, double thickness) {
-  return 2 * std::sqrt(3.0) * radius * radius * thickness;
-}
-
 PlaneStress discStress(const World& w, std::int32_t q, long tool_candidate) {
   const ParticleArrays& p = w.particles;
   const BondArrays& b = w.bonds;

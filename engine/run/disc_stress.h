@@ -12,6 +12,7 @@
 // area per disc d x d sqrt(3)/2): with the disc's own area pi r^2 t an interior disc of the
 // dense lattice would read 10 % high (the packing fraction 0.907). Free-surface discs read low
 // (they have no neighbours on one side): the stress is that of a full cell.
+#include <cmath>
 #include <cstdint>
 
 #include "engine/laws/hashin_failure.h"
@@ -22,7 +23,10 @@ namespace chipdem {
 // Whether some bond type fails on the disc stress: otherwise it is never computed.
 bool discStressNeeded(const World& w);
 
-double discCellVolume(double radius, double thickness);
+// Inline: the gather takes it for every disc of every step.
+inline double discCellVolume(double radius, double thickness) {
+  return 2 * std::sqrt(3.0) * radius * radius * thickness;
+}
 
 // The stress of disc q with its bonds evaluated at the current state, this step's
 // touchable-pair outputs and (tool_candidate >= 0: its index among the tool's candidates) the
