@@ -122,6 +122,14 @@ void Simulation::restoreState(const SimulationState& s) {
   w_.pairs.resizeOutputs();
 }
 
+// Every thread's lists, not only the coming team's: a step with fewer threads than the last
+// (a team only from kParallelMinParticles awake discs) must not read the last step's entries.
+void Simulation::clearThreadLists() {
+  for (auto& events : broken_by_thread_) events.clear();
+  for (auto& shared : shared_by_thread_) shared.clear();
+  for (auto& softened : softened_by_thread_) softened.clear();
+}
+
 void Simulation::sizeThreadScratch() {
   const std::size_t threads = static_cast<std::size_t>(omp_get_max_threads());
   if (broken_by_thread_.size() < threads) broken_by_thread_.resize(threads);
@@ -141,7 +149,7 @@ void Simulation::step() {
     buildActiveSets(w_, active_);
   active_particle_steps_ += activeParticleCount();
   sizeThreadScratch();
-  for (auto& events : broken_by_thread_) events.clear();
+  clearThreadLists();
   std::fill(worst_by_thread_.begin(), worst_by_thread_.end(), 0.0);
   std::exception_ptr failure;
   long first_bad = -1;
@@ -181,7 +189,7 @@ void Simulation::step() {
 
 void Simulation::computeForces(bool kick) {
   sizeThreadScratch();
-  for (auto& events : broken_by_thread_) events.clear();
+  clearThreadLists();
   std::fill(worst_by_thread_.begin(), worst_by_thread_.end(), 0.0);
   resetForceSums();
 #pragma omp parallel if (activeParticleCount() >= kParallelMinParticles)
@@ -371,9 +379,7 @@ void Simulation::bondLoop(int t, int threads) {
   }
   auto& events = broken_by_thread_[t];
   auto& shared = shared_by_thread_[t];
-  shared.clear();
   auto& softened = softened_by_thread_[t];
-  softened.clear();
   // A disc's incidences are in bond order: it is shared when its first bond lies before this
   // chunk's first one (an earlier thread may add to its sums).
   const long first_bond = lo < hi ? (partial ? active_.bonds[lo] : lo) : 0;

@@ -94,6 +94,7 @@ class Simulation {
   void checkInvariants();
   void computeForces(bool kick);  // with a parallel region of its own (the constructor's call)
   void sizeThreadScratch();
+  void clearThreadLists();
 
   void rebuildPairs();
   void rebuildToolCandidates();

@@ -12,6 +12,7 @@
 #include "engine/io/run_reader.h"
 #include "engine/run/cutting_run.h"
 #include "engine/run/cutting_setup.h"
+#include "engine/run/parallel.h"
 #include "engine/run/simulation.h"
 #include "engine/run/time_step.h"
 #include "engine/scene/scene_loader.h"
@@ -29,7 +30,7 @@ struct Bar {
   SimulationParams params;
 };
 
-Bar makeBar(bool sleep) {
+Bar makeBar(bool sleep, double height = 0.07e-3) {
   omp_set_num_threads(1);  // 705 discs: one thread is faster (engine/run/cutting_run.cpp)
   const SceneSpec scene = loadScene(SceneSources{});
   Bar bar;
@@ -39,7 +40,7 @@ Bar makeBar(bool sleep) {
   LatticeSpec l;
   l.disc_diameter = d;
   l.width = 0.5e-3;
-  l.height = 0.07e-3;
+  l.height = height;
   l.fibre_density = scene.specimen.fibre_density_kg_per_m3;
   l.matrix_density = scene.specimen.matrix_density_kg_per_m3;
   l.thickness = d;
@@ -77,6 +78,26 @@ void loadLeftEnd(World& w, double force) {
   const double d = 2 * p.radius[0];
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.x[i] < 0.8 * d) p.setExternalLoad(static_cast<std::int32_t>(i), force, 0);
+}
+
+// Sleep changes the team from step to step (a team only from kParallelMinParticles awake
+// discs): a step on one thread after steps on two must not see their per-thread bond lists.
+TEST(Sleep, FewerThreadsThanTheLastStepGiveTheSameResult) {
+  Bar a = makeBar(false, 0.12e-3), b = makeBar(false, 0.12e-3);
+  ASSERT_GE(a.world.particles.size(), static_cast<std::size_t>(kParallelMinParticles));
+  loadLeftEnd(a.world, 1e-3);
+  loadLeftEnd(b.world, 1e-3);
+  Simulation one(a.world, a.params), mixed(b.world, b.params);
+  for (int s = 0; s < 40; ++s) {
+    omp_set_num_threads(1);
+    one.step();
+    omp_set_num_threads(s < 20 ? 2 : 1);
+    mixed.step();
+  }
+  omp_set_num_threads(1);
+  EXPECT_EQ(a.world.particles.x, b.world.particles.x);
+  EXPECT_EQ(a.world.particles.vx, b.world.particles.vx);
+  EXPECT_EQ(a.world.particles.omega, b.world.particles.omega);
 }
 
 TEST(Sleep, ImpactWaveWakesDiscsBeforeItArrivesAndMovesThemAsWithoutSleep) {
