@@ -112,6 +112,7 @@ class Simulation {
   void computeForces(bool kick);  // with a parallel region of its own (the constructor's call)
   void computeForcesInPlace();    // computeForces(false) with no time passing
   void sizeThreadScratch();
+  void clearThreadLists();
 
   long takeOutDiscsOutside();  // the outflow boundary without the rebuild that must follow
   void rebuildPairs();
