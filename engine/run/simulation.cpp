@@ -226,6 +226,10 @@ void Simulation::step() {
   std::fill(excess_by_thread_.begin(), excess_by_thread_.end(), 0.0);
   std::exception_ptr failure;
   long first_bad = -1;
+  // What the list-update decision reads besides the drift's maxima, as it was before the step:
+  // the update itself changes both, and a thread may still be deciding when another has begun it.
+  const double sleeping_disp_sq = sleeping_max_disp_sq_;
+  const Vec2 tool_at_candidates = w_.tool.position_at_candidates;
 #pragma omp parallel if (activeParticleCount() >= kParallelMinParticles)
   {
     const int t = omp_get_thread_num(), threads = omp_get_num_threads();
@@ -245,8 +249,8 @@ void Simulation::step() {
         w_.tool.position = tool_before;  // as it was: the step stops before the tool moves
       }
     } else {
-      const double disp_sq = maxDisplacementSq(threads);
-      const ListUpdate update = listUpdateNeeded(disp_sq);
+      const double disp_sq = maxDisplacementSq(threads, sleeping_disp_sq);
+      const ListUpdate update = listUpdateNeeded(disp_sq, tool_at_candidates);
       if (update.pairs || update.tool) {
 #pragma omp single
         {
@@ -332,8 +336,8 @@ long Simulation::firstBadDisc(int threads) const {
   return first_bad == std::numeric_limits<long>::max() ? -1 : first_bad;
 }
 
-double Simulation::maxDisplacementSq(int threads) const {
-  double max_disp_sq = sleeping_max_disp_sq_;
+double Simulation::maxDisplacementSq(int threads, double sleeping_disp_sq) const {
+  double max_disp_sq = sleeping_disp_sq;
   for (int t = 0; t < threads; ++t) max_disp_sq = std::max(max_disp_sq, disp_by_thread_[t]);
   return max_disp_sq;
 }
@@ -343,11 +347,11 @@ void Simulation::moveTool() {
 }
 
 // A disc or the tool has moved half the skin since the last build (after the drift).
-Simulation::ListUpdate Simulation::listUpdateNeeded(double max_disp_sq) const {
+Simulation::ListUpdate Simulation::listUpdateNeeded(double max_disp_sq, const Vec2& tool_at_candidates) const {
   const double half_skin = 0.5 * params_.skin;
   const bool particles_moved = max_disp_sq > half_skin * half_skin;
   const bool tool_moved =
-      (w_.tool.position - w_.tool.position_at_candidates).squaredNorm() > half_skin * half_skin;
+      (w_.tool.position - tool_at_candidates).squaredNorm() > half_skin * half_skin;
   return {particles_moved, particles_moved || tool_moved};
 }
 

@@ -86,12 +86,12 @@ class Simulation {
   // its contiguous share of the (awake) elements.
   void driftChunk(int t, int threads);
   long firstBadDisc(int threads) const;  // first non-finite disc after the drift, or -1
-  double maxDisplacementSq(int threads) const;  // since the last list build
+  double maxDisplacementSq(int threads, double sleeping_disp_sq) const;  // since the last list build
   void moveTool();
   struct ListUpdate {
     bool pairs, tool;
   };
-  ListUpdate listUpdateNeeded(double max_disp_sq) const;
+  ListUpdate listUpdateNeeded(double max_disp_sq, const Vec2& tool_at_candidates) const;
   void updateNeighbourLists(ListUpdate update);
   void addExternalWork();
   void bondChunk(int t, int threads);
