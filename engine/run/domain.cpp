@@ -45,16 +45,6 @@ double ejectionSpeedBound(const World& w, double cutting_speed) {
   return 2 * recoil + 2 * cutting_speed;
 }
 
-FastestOutside fastestDiscOutside(const ParticleArrays& p, const Domain& d) {
-  FastestOutside f;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (d.contains(p.x[i], p.y[i])) continue;
-    const double speed = std::hypot(p.vx[i], p.vy[i]);
-    if (f.disc < 0 || speed > f.speed) f = {static_cast<long>(i), speed};
-  }
-  return f;
-}
-
 std::string describeEscape(const ParticleArrays& p, long disc, const Domain& d) {
   std::ostringstream s;
   s.precision(3);

@@ -3,9 +3,9 @@
 // tool at its start and end positions, grown on every side by the cut length plus the depth of
 // cut (room for a chip as long as the cut and a depth thick). A disc beyond it was ejected far
 // faster than the cut moves material. Brittle failure does that physically: a fibre broken at
-// its strength recoils at sigma / sqrt(rho E), about 185 m/s for T300. So a disc outside is
-// sound below the ejection-speed bound and flagged as numerical above it (docs/accuracy.md,
-// "Stable region").
+// its strength recoils at sigma / sqrt(rho E), about 185 m/s for T300. Its edge is an outflow
+// boundary (engine/run/outflow.h): a disc crossing it below the ejection-speed bound leaves the
+// model, one above it stops the run as numerical (docs/accuracy.md, "Stable region").
 #include <string>
 
 #include "engine/model/bond_arrays.h"
@@ -35,13 +35,6 @@ double recoilSpeed(const BeamSection& s, double rest_length, double disc_mass);
 // (two bonds of a disc released together give sqrt 2, bending at failure adds to the axial
 // stress) plus twice the cutting speed (elastic rebound from the moving tool), m/s.
 double ejectionSpeedBound(const World& w, double cutting_speed);
-
-// The fastest disc outside the domain (-1 when none is) and its speed.
-struct FastestOutside {
-  long disc = -1;
-  double speed = 0;  // m/s
-};
-FastestOutside fastestDiscOutside(const ParticleArrays& p, const Domain& d);
 
 // "disc 12 left the domain x [-0.41, 0.46] mm, y [-0.08, 0.63] mm at (0.52, 0.21) mm moving at
 // 310 m/s".

@@ -36,8 +36,11 @@ long Simulation::takeOutDiscsOutside() {
   if (leaving.empty()) return 0;
   for (const std::int32_t i : leaving) {
     const double speed = std::hypot(p.vx[i], p.vy[i]);
-    if (speed > outflow_.fastest_speed) outflow_.fastest_speed = speed, outflow_.fastest_disc = i,
-                                        outflow_.fastest_step = steps_;
+    if (speed > outflow_.fastest_speed) {
+      outflow_.fastest_speed = speed;
+      outflow_.fastest_disc = i;
+      outflow_.fastest_step = steps_;
+    }
     if (speed > boundary.speed_bound) {  // faster than bond release can throw it: numerical
       std::ostringstream s;
       s.precision(3);

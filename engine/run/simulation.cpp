@@ -635,7 +635,7 @@ void Simulation::resetForceSums() {
     const std::int32_t q = activeParticle(a);
     p.fx[q] = p.fy[q] = p.torque[q] = 0;
   }
-  addExternalLoadsToSums();
+  addExternalLoadsToChunk(0, activeParticleCount());
 }
 
 // The drift starts this step's sums of its chunk's discs with their external loads (before the
@@ -652,17 +652,6 @@ void Simulation::addExternalLoadsToChunk(long lo, long hi) {
       p.fx[l->disc] = l->fx;
       p.fy[l->disc] = l->fy;
       p.torque[l->disc] = l->torque;
-    }
-}
-
-// Before the bond phase: the gather began each disc's sum with its external load.
-void Simulation::addExternalLoadsToSums() {
-  ParticleArrays& p = w_.particles;
-  for (const ParticleArrays::ExternalLoad& l : p.external_loads)
-    if (!p.asleep[l.disc]) {
-      p.fx[l.disc] = l.fx;
-      p.fy[l.disc] = l.fy;
-      p.torque[l.disc] = l.torque;
     }
 }
 

@@ -98,7 +98,6 @@ class Simulation {
   template <bool kMayShare, bool kPartial, bool kStress>
   void bondLoop(int t, int threads);
   void resetForceSums();       // the constructor's: zero sums, the external loads added
-  void addExternalLoadsToSums();
   void addExternalLoadsToChunk(long lo, long hi);  // the drift chunk's discs (awake positions)
   void addSharedBondTerms(long lo, long hi);  // into the gather chunk's discs
   void computeToolForces();
