@@ -10,6 +10,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 # No -ffast-math: results must be bit-identical and NaN checks must work.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# errno is never read: std::sqrt becomes one instruction, and loops with it vectorise
+# (engine/laws/beam_block.h). The values are the same.
+add_compile_options(-fno-math-errno)
 
 option(CHIPDEM_BUILD_TESTS "Build the test suite" ON)
 option(CHIPDEM_BUILD_BENCH "Build the benchmarks" ON)

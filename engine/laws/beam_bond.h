@@ -46,59 +46,69 @@ inline double wrapAngle(double x) {
   return x - kTwoPi * std::nearbyint(x / kTwoPi);
 }
 
-// atan2(y, x) for a bond's rotation from its rest direction. An intact bond turns little, so
-// within |y| <= x / 8 (7.1 degrees) the odd series of atan(t), t = y / x, to t^17 replaces the
-// libm call: its truncation is below 3e-18 relative, and the result is within 2 ulp of
-// std::atan2 (1 ulp seen; test BondRotationAngle). Larger angles and NaN take std::atan2.
-inline double bondRotationAngle(double y, double x) {
-  if (!(std::abs(y) <= 0.125 * x)) return std::atan2(y, x);
-  const double t = y / x, t2 = t * t;
+// atan(t) for |t| <= 1/8: the odd series to t^17, whose truncation is below 3e-18 relative.
+inline double bondRotationSeries(double t) {
+  const double t2 = t * t;
   const double series =
       -1.0 / 3 + t2 * (1.0 / 5 + t2 * (-1.0 / 7 + t2 * (1.0 / 9 + t2 * (-1.0 / 11 + t2 * (1.0 / 13 +
       t2 * (-1.0 / 15 + t2 * (1.0 / 17)))))));
   return std::copysign(t + t * (t2 * series), t);  // copysign: atan2(-0, x) is -0
 }
 
-// What the law needs of a section, derived once per bond type rather than per bond and step
-// (the products and the division by 12 of secondMoment()); the same expressions, so the same
-// bits as computing them from the section every time.
+// atan2(y, x) for a bond's rotation from its rest direction. An intact bond turns little, so
+// within |y| <= x / 8 (7.1 degrees) the series replaces the libm call: the result is within
+// 2 ulp of std::atan2 (1 ulp seen; test BondRotationAngle). Larger angles and NaN take
+// std::atan2.
+inline double bondRotationAngle(double y, double x) {
+  if (!(std::abs(y) <= 0.125 * x)) return std::atan2(y, x);
+  return bondRotationSeries(y / x);
+}
+
+// What the law needs of a section, derived once per bond type rather than per bond and step:
+// the products, and the reciprocals that turn the law's divisions by the section into
+// multiplications.
 struct BeamSectionConstants {
   double area, second_moment, axial_rigidity, bending_rigidity, half_width;  // m^2, m^4, N, N m^2, m
+  double inv_area;                // 1/m^2
+  double bending_stress_factor;   // half_width / second_moment, 1/m^3: stress per moment
+  double shear_stress_factor;     // 3 / (2 area), 1/m^2: peak shear stress per shear force
   BeamSectionConstants() = default;
   explicit BeamSectionConstants(const BeamSection& s)
       : area(s.area()),
         second_moment(s.secondMoment()),
         axial_rigidity(s.youngs_modulus * s.area()),
         bending_rigidity(s.youngs_modulus * s.secondMoment()),
-        half_width(0.5 * s.width) {}
+        half_width(0.5 * s.width),
+        inv_area(1 / s.area()),
+        bending_stress_factor(0.5 * s.width / s.secondMoment()),
+        shear_stress_factor(1.5 / s.area()) {}
 };
 
 namespace beam_detail {
 
-// kForcesOnly: the undamaged bond without its energies (the bond loop's common case); the
-// factors 1 - D fold away, and every other output is the general form's to the last bit.
-template <bool kForcesOnly>
+// The law at damage D; the bond loop evaluates undamaged bonds a block at a time with the same
+// expressions (beam_block.h).
 inline BeamBondResult evaluate(const BeamBondInput& in, const BeamSectionConstants& s,
                                double damping_time, double damage) {
-  const double L = in.rel_position.norm();
-  const Vec2 e = in.rel_position / L;
+  // Reciprocals once, then products.
+  const double L = in.rel_position.norm(), inv_L = 1 / L, inv_L0 = 1 / in.rest_length;
+  const Vec2 e = in.rel_position * inv_L;
   const Vec2 e_perp = perp(e);
-  const double L0 = in.rest_length;
   const double phi = bondRotationAngle(cross(in.rest_dir, e), in.rest_dir.dot(e));
-  const double phi_rate = in.rel_velocity.dot(e_perp) / L;
-  const double stretch = L - L0;
+  const double phi_rate = in.rel_velocity.dot(e_perp) * inv_L;
+  const double stretch = L - in.rest_length;
   const double stretch_rate = in.rel_velocity.dot(e);
   // Wrapped so a fragment spinning as a rigid body does not see a 2 pi jump at phi = +-pi.
   const double psi_i = wrapAngle(in.theta_i - phi);
   const double psi_j = wrapAngle(in.theta_j - phi);
   const double psi_i_rate = in.omega_i - phi_rate, psi_j_rate = in.omega_j - phi_rate;
 
-  const double k_axial = s.axial_rigidity / L0;
-  const double k_bend = s.bending_rigidity / L0;
+  const double k_axial = s.axial_rigidity * inv_L0;
+  const double k_bend = s.bending_rigidity * inv_L0;
   const double tau = damping_time;
 
-  const double intact = kForcesOnly ? 1.0 : 1 - damage;
-  const double axial_factor = kForcesOnly ? 1.0 : (stretch > 0 ? intact : 1.0);
+  const double intact = 1 - damage;
+  const double axial_factor = stretch > 0 ? intact : 1.0;
   const double axial_elastic = k_axial * stretch;
   const double moment_i_elastic = k_bend * (4 * psi_i + 2 * psi_j);
   const double moment_j_elastic = k_bend * (2 * psi_i + 4 * psi_j);
@@ -109,28 +119,23 @@ inline BeamBondResult evaluate(const BeamBondInput& in, const BeamSectionConstan
       intact * (moment_j_elastic + tau * k_bend * (2 * psi_i_rate + 4 * psi_j_rate));
 
   BeamBondResult r;
-  r.force_on_j = -axial * e + ((moment_i + moment_j) / L) * e_perp;
+  r.force_on_j = -axial * e + ((moment_i + moment_j) * inv_L) * e_perp;
   r.torque_i = -moment_i;
   r.torque_j = -moment_j;
   const double bending_stress =
-      std::max(std::abs(moment_i_elastic), std::abs(moment_j_elastic)) * s.half_width /
-      s.second_moment;
-  const double axial_stress = axial_elastic / s.area;
+      std::max(std::abs(moment_i_elastic), std::abs(moment_j_elastic)) * s.bending_stress_factor;
+  const double axial_stress = axial_elastic * s.inv_area;
   r.effective_max_normal_stress = axial_stress + bending_stress;
   r.effective_min_normal_stress = axial_stress - bending_stress;
   r.max_normal_stress = axial_factor * axial_stress + intact * bending_stress;
   r.min_normal_stress = axial_factor * axial_stress - intact * bending_stress;
-  const double shear_force = (moment_i_elastic + moment_j_elastic) / L0;
-  r.effective_shear_stress = 1.5 * std::abs(shear_force) / s.area;
+  const double shear_force = (moment_i_elastic + moment_j_elastic) * inv_L0;
+  r.effective_shear_stress = std::abs(shear_force) * s.shear_stress_factor;
   r.shear_stress = intact * r.effective_shear_stress;
-  if constexpr (kForcesOnly) {
-    r.energy = r.damageable_energy = std::numeric_limits<double>::quiet_NaN();
-  } else {
-    const double axial_energy = 0.5 * k_axial * stretch * stretch;
-    const double bending_energy = 2 * k_bend * (psi_i * psi_i + psi_i * psi_j + psi_j * psi_j);
-    r.damageable_energy = (stretch > 0 ? axial_energy : 0.0) + bending_energy;
-    r.energy = axial_factor * axial_energy + intact * bending_energy;
-  }
+  const double axial_energy = 0.5 * k_axial * stretch * stretch;
+  const double bending_energy = 2 * k_bend * (psi_i * psi_i + psi_i * psi_j + psi_j * psi_j);
+  r.damageable_energy = (stretch > 0 ? axial_energy : 0.0) + bending_energy;
+  r.energy = axial_factor * axial_energy + intact * bending_energy;
   r.dissipation_power =
       tau * (axial_factor * k_axial * stretch_rate * stretch_rate +
              intact * 4 * k_bend *
@@ -142,23 +147,11 @@ inline BeamBondResult evaluate(const BeamBondInput& in, const BeamSectionConstan
 
 inline BeamBondResult evaluateBeamBond(const BeamBondInput& in, const BeamSectionConstants& c,
                                        double damping_time, double damage = 0) {
-  return beam_detail::evaluate<false>(in, c, damping_time, damage);
+  return beam_detail::evaluate(in, c, damping_time, damage);
 }
 inline BeamBondResult evaluateBeamBond(const BeamBondInput& in, const BeamSection& s,
                                        double damping_time, double damage = 0) {
   return evaluateBeamBond(in, BeamSectionConstants(s), damping_time, damage);
-}
-
-// An undamaged bond: evaluateBeamBond(in, s, damping_time, 0) bit for bit, except that energy
-// and damageable_energy are NaN (not computed: a bond that breaks or starts to soften needs
-// them and evaluates the general form).
-inline BeamBondResult evaluateUndamagedBeamBond(const BeamBondInput& in, const BeamSectionConstants& c,
-                                                double damping_time) {
-  return beam_detail::evaluate<true>(in, c, damping_time, 0);
-}
-inline BeamBondResult evaluateUndamagedBeamBond(const BeamBondInput& in, const BeamSection& s,
-                                                double damping_time) {
-  return evaluateUndamagedBeamBond(in, BeamSectionConstants(s), damping_time);
 }
 
 }  // namespace chipdem

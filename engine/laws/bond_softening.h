@@ -24,13 +24,34 @@ struct FailureIndex {
   double compression;  // crushing: ruptures at 1 (0 without a compressive strength)
 };
 
-inline FailureIndex failureIndex(const BeamBondResult& r, const BeamSection& s) {
-  FailureIndex f{r.effective_max_normal_stress / s.tensile_strength, FailureMode::Tensile, 0.0};
-  const double shear = r.effective_shear_stress / s.shear_strength;
+// A bond type's strengths as reciprocals, derived once per type: the index is a product, not a
+// division, in the bond loop. The ratios are those of the formulas above to within an ulp.
+struct StrengthReciprocals {
+  double tensile = 0, shear = 0;            // 1/Pa: BondStress
+  double transverse = 0, in_plane_shear = 0;  // 1/Pa: HashinMatrix
+  double compressive = 0;                    // 1/Pa; 0: no crushing
+  StrengthReciprocals() = default;
+  explicit StrengthReciprocals(const BeamSection& s)
+      : tensile(1 / s.tensile_strength),
+        shear(1 / s.shear_strength),
+        transverse(1 / s.transverse_strength),
+        in_plane_shear(1 / s.in_plane_shear_strength),
+        compressive(s.compressive_strength > 0 ? 1 / s.compressive_strength : 0.0) {}
+};
+
+// Crushing: the most compressive normal stress over the compressive strength (0 without one).
+inline double compressionIndex(const BeamBondResult& r, const StrengthReciprocals& s) {
+  return s.compressive > 0 ? -r.effective_min_normal_stress * s.compressive : 0.0;
+}
+
+inline FailureIndex failureIndex(const BeamBondResult& r, const StrengthReciprocals& s) {
+  FailureIndex f{r.effective_max_normal_stress * s.tensile, FailureMode::Tensile, compressionIndex(r, s)};
+  const double shear = r.effective_shear_stress * s.shear;
   if (shear > f.value) f.value = shear, f.mode = FailureMode::Shear;
-  if (s.compressive_strength > 0)
-    f.compression = -r.effective_min_normal_stress / s.compressive_strength;
   return f;
+}
+inline FailureIndex failureIndex(const BeamBondResult& r, const BeamSection& s) {
+  return failureIndex(r, StrengthReciprocals(s));
 }
 
 // The mode a bond ruptures in this evaluation, or Intact.

@@ -40,24 +40,28 @@ struct HashinTerms {
   double transverse, shear;
   double index() const { return std::sqrt(transverse * transverse + shear * shear); }
 };
-inline HashinTerms hashinTerms(const FibreFrameStress& s, double transverse_strength,
-                               double in_plane_shear_strength) {
-  return {std::max(s.transverse, 0.0) / transverse_strength, std::abs(s.shear) / in_plane_shear_strength};
+inline HashinTerms hashinTerms(const FibreFrameStress& s, const StrengthReciprocals& r) {
+  return {std::max(s.transverse, 0.0) * r.transverse, std::abs(s.shear) * r.in_plane_shear};
 }
 
 inline double hashinMatrixIndex(const FibreFrameStress& s, double transverse_strength,
                                 double in_plane_shear_strength) {
-  return hashinTerms(s, transverse_strength, in_plane_shear_strength).index();
+  StrengthReciprocals r;
+  r.transverse = 1 / transverse_strength;
+  r.in_plane_shear = 1 / in_plane_shear_strength;
+  return hashinTerms(s, r).index();
 }
 
 // The failure index of a HashinMatrix bond: the mode is the larger of the two terms.
 inline FailureIndex hashinFailureIndex(const FibreFrameStress& local, const BeamBondResult& r,
+                                       const StrengthReciprocals& s) {
+  const HashinTerms t = hashinTerms(local, s);
+  return {t.index(), t.transverse >= t.shear ? FailureMode::Tensile : FailureMode::Shear,
+          compressionIndex(r, s)};
+}
+inline FailureIndex hashinFailureIndex(const FibreFrameStress& local, const BeamBondResult& r,
                                        const BeamSection& s) {
-  const HashinTerms t = hashinTerms(local, s.transverse_strength, s.in_plane_shear_strength);
-  FailureIndex f{t.index(), t.transverse >= t.shear ? FailureMode::Tensile : FailureMode::Shear, 0.0};
-  if (s.compressive_strength > 0)
-    f.compression = -r.effective_min_normal_stress / s.compressive_strength;
-  return f;
+  return hashinFailureIndex(local, r, StrengthReciprocals(s));
 }
 
 }  // namespace chipdem

@@ -28,13 +28,6 @@ using Tangential = IncrementalCoulombTangential;
 
 double pairReducedMass(double a, double b) { return a * b / (a + b); }
 
-// [lo, hi) of n for thread t of a team of `threads`: contiguous chunks in thread order, so
-// whatever is gathered per chunk in thread order comes out in index order.
-void chunkOf(long n, int t, int threads, long& lo, long& hi) {
-  lo = n * t / threads;
-  hi = n * (t + 1) / threads;
-}
-
 // The forces of pairs pair(lo) .. pair(hi - 1) of this step into their outputs; returns the
 // largest overlap beyond `overlap_limit` times the smaller radius, m (0 when none is beyond).
 // One loop for the contact phase and for the pairs that join in a step, so that it is inlined
@@ -513,120 +506,6 @@ void Simulation::rebuildToolCandidates() {
       tool.candidates.push_back(static_cast<std::int32_t>(i));
   }
   // Particles leaving the list lose their tool history only once out of contact (see tool phase).
-}
-
-// One loop per case [shared discs possible][some discs asleep][disc stress]: thread 0's bonds
-// come first, so no earlier thread reaches its discs.
-void Simulation::bondChunk(int t, int threads) {
-  using Loop = void (Simulation::*)(int, int);
-  static constexpr Loop kLoops[2][2][2] = {
-      {{&Simulation::bondLoop<false, false, false>, &Simulation::bondLoop<false, false, true>},
-       {&Simulation::bondLoop<false, true, false>, &Simulation::bondLoop<false, true, true>}},
-      {{&Simulation::bondLoop<true, false, false>, &Simulation::bondLoop<true, false, true>},
-       {&Simulation::bondLoop<true, true, false>, &Simulation::bondLoop<true, true, true>}}};
-  (this->*kLoops[t > 0][!active_.all][disc_stress_])(t, threads);
-}
-
-template <bool kMayShare, bool kPartial, bool kStress>
-void Simulation::bondLoop(int t, int threads) {
-  ParticleArrays& p = w_.particles;
-  BondArrays& b = w_.bonds;
-  constexpr bool partial = kPartial;  // some discs sleep: the loop runs over the awake bonds
-  const long m = partial ? static_cast<long>(active_.bonds.size()) : static_cast<long>(b.size());
-  const double now = time_, dt = params_.time_step;
-  long lo, hi;
-  chunkOf(m, t, threads, lo, hi);
-  // Per bond type, hoisted out of the loop (the same bits as deriving them per bond).
-  std::array<BeamSectionConstants, kBondTypeCount> constants;
-  std::array<double, kBondTypeCount> softening_length;
-  for (int type = 0; type < kBondTypeCount; ++type) {
-    constants[type] = BeamSectionConstants(b.sections[type]);
-    softening_length[type] = effectiveSofteningLength(b.sections[type]);
-  }
-  auto& events = broken_by_thread_[t];
-  auto& shared = shared_by_thread_[t];
-  auto& softened = softened_by_thread_[t];
-  // A disc's incidences are in bond order: it is shared when its first bond lies before this
-  // chunk's first one (an earlier thread may add to its sums).
-  const long first_bond = lo < hi ? (partial ? active_.bonds[lo] : lo) : 0;
-  const auto addTerms = [&](std::int32_t q, double fx, double fy, double torque, double dissipated,
-                            const FibreFrameStress& stress) {
-    if (kMayShare && (w_.bond_incidence[w_.bond_offset[q]] >> 1) < first_bond) {
-      shared.push_back({q, fx, fy, torque, dissipated, stress.transverse, stress.shear});
-      return;
-    }
-    p.fx[q] += fx;
-    p.fy[q] += fy;
-    p.torque[q] += torque;
-    p.damping_dissipated[q] += dissipated;
-    if (kStress) {
-      bond_stress_transverse_[q] += stress.transverse;
-      bond_stress_shear_[q] += stress.shear;
-    }
-  };
-  for (long a = lo; a < hi; ++a) {
-    const long k = partial ? active_.bonds[a] : a;
-    if (b.broken[k]) continue;
-    const std::int32_t i = b.i[k], j = b.j[k];
-    const BeamBondInput in{Vec2(p.x[j] - p.x[i], p.y[j] - p.y[i]),
-                           Vec2(p.vx[j] - p.vx[i], p.vy[j] - p.vy[i]),
-                           p.rotation[i],
-                           p.rotation[j],
-                           p.omega[i],
-                           p.omega[j],
-                           Vec2(b.rest_dir_x[k], b.rest_dir_y[k]),
-                           b.rest_length[k]};
-    const BeamSection& section = b.sections[b.type[k]];
-    const BeamSectionConstants& c = constants[b.type[k]];
-    const double kappa_f = ruptureIndex(softening_length[b.type[k]], b.rest_length[k]);
-    const double kappa_before = b.peak_failure_index[k];
-    const double damage_before = softeningDamage(kappa_before, kappa_f);
-    const double tau = b.damping_time_by_type[b.type[k]];
-    // Nearly every bond is undamaged: its forces without the energies, which only a bond
-    // that breaks or starts to soften needs (it evaluates them below, rarely).
-    const bool undamaged = damage_before == 0;
-    BeamBondResult r = undamaged ? evaluateUndamagedBeamBond(in, c, tau)
-                                 : evaluateBeamBond(in, c, tau, damage_before);
-    const auto energies = [&]() -> const BeamBondResult& {
-      if (undamaged) r = evaluateBeamBond(in, c, tau, damage_before);
-      return r;
-    };
-    const FailureIndex f = section.failure_rule == FailureRule::BondStress
-                               ? failureIndex(r, section)
-                               : hashinFailureIndex(bondFibrePlaneStress(p, i, j), r, section);
-    const FailureMode rupture = ruptureMode(f, kappa_f);
-    if (rupture != FailureMode::Intact) {
-      b.broken[k] = 1;
-      b.peak_failure_index[k] = std::max(kappa_before, f.value);
-      // The compression part stays as crack-face contact energy (see World::crack_contact).
-      const double stretch = in.rel_position.norm() - in.rest_length;
-      const double kept = stretch < 0 ? normalSpringEnergy(-stretch, w_.crack_contact[b.type[k]]) : 0.0;
-      events.push_back({static_cast<std::int32_t>(k), energies().energy - kept, rupture});
-      continue;
-    }
-    if (f.value > kappa_before && f.value > 1) {
-      // Damage grows: the energy it takes out of the bond is dissipated by fracture.
-      const double damage = softeningDamage(f.value, kappa_f);
-      softened.push_back((damage - damage_before) * energies().damageable_energy);
-      b.peak_failure_index[k] = f.value;
-      r = evaluateBeamBond(in, c, tau, damage);
-    } else if (f.value > kappa_before) {
-      b.peak_failure_index[k] = f.value;
-    }
-    // The bond acts at its midpoint: from either end r (x) f = -(x_j - x_i)/2 (x) f_j.
-    const FibreFrameStress stress =
-        kStress ? fibrePlaneTerm(-0.5 * in.rel_position, r.force_on_j, w_.fibre_direction)
-                : FibreFrameStress{0, 0};
-    // Next to a sleeping disc the awake one books the whole of the bond's dissipation, and
-    // the sleeping one's sums stay as they fell asleep.
-    const bool i_asleep = partial && p.asleep[i], j_asleep = partial && p.asleep[j];
-    if (!i_asleep)
-      addTerms(i, -r.force_on_j.x(), -r.force_on_j.y(), r.torque_i,
-               (j_asleep ? 1.0 : 0.5) * r.dissipation_power * dt, stress);
-    if (!j_asleep)
-      addTerms(j, r.force_on_j.x(), r.force_on_j.y(), r.torque_j,
-               (i_asleep ? 1.0 : 0.5) * r.dissipation_power * dt, stress);
-  }
 }
 
 void Simulation::resetForceSums() {

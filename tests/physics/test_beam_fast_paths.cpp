@@ -1,13 +1,15 @@
-// The bond loop's shortcuts must give the general beam law's numbers: the undamaged form bit
-// for bit (it only drops the energies), the angle wrap bit for bit, the bond rotation angle
-// within 2 ulp of std::atan2.
+// The bond loop's shortcuts must give the general beam law's numbers: the block of undamaged
+// bonds bit for bit, the angle wrap bit for bit, the bond rotation angle within 2 ulp of
+// std::atan2.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <random>
 
+#include "engine/laws/beam_block.h"
 #include "engine/laws/beam_bond.h"
+#include "engine/run/disc_stress.h"
 #include "tests/physics/fibre_bond_fixtures.h"
 
 namespace chipdem {
@@ -26,25 +28,80 @@ BeamBondInput randomInput(std::mt19937_64& rng) {
           1e5 * u(rng), 1e5 * u(rng), Vec2(1, 0), d};
 }
 
-TEST(BeamBondFastPath, UndamagedFormIsTheGeneralFormAtZeroDamage) {
+// Blocks of random bonds (every size up to a full block), each output against the general form
+// at zero damage bit for bit; the bonds outside the shortcuts' ranges must be flagged.
+TEST(BeamBondFastPath, BlockIsTheGeneralFormAtZeroDamage) {
   const BeamSection s = fibreSection();
+  const BeamSectionConstants c(s);
+  const double tau = 1e-9;
+  const Vec2 fibre(std::cos(0.4), std::sin(0.4));
   std::mt19937_64 rng(6);
-  for (int n = 0; n < 20000; ++n) {
-    const BeamBondInput in = randomInput(rng);
-    const BeamBondResult g = evaluateBeamBond(in, s, 1e-9, 0);
-    const BeamBondResult u = evaluateUndamagedBeamBond(in, s, 1e-9);
-    ASSERT_TRUE(sameBits(u.force_on_j.x(), g.force_on_j.x()) && sameBits(u.force_on_j.y(), g.force_on_j.y()));
-    ASSERT_TRUE(sameBits(u.torque_i, g.torque_i) && sameBits(u.torque_j, g.torque_j));
-    ASSERT_TRUE(sameBits(u.max_normal_stress, g.max_normal_stress));
-    ASSERT_TRUE(sameBits(u.min_normal_stress, g.min_normal_stress));
-    ASSERT_TRUE(sameBits(u.shear_stress, g.shear_stress));
-    ASSERT_TRUE(sameBits(u.dissipation_power, g.dissipation_power));
-    ASSERT_TRUE(sameBits(u.effective_max_normal_stress, g.effective_max_normal_stress));
-    ASSERT_TRUE(sameBits(u.effective_min_normal_stress, g.effective_min_normal_stress));
-    ASSERT_TRUE(sameBits(u.effective_shear_stress, g.effective_shear_stress));
-    // Not computed: a caller that needs them must not get a plausible number.
-    ASSERT_TRUE(std::isnan(u.energy) && std::isnan(u.damageable_energy));
+  int flagged = 0, compared = 0;
+  for (int round = 0; round < 700; ++round) {
+    const int n = 1 + round % BeamBlock::kSize;
+    BeamBlock block;
+    BeamBondInput in[BeamBlock::kSize];
+    for (int m = 0; m < n; ++m) {
+      in[m] = randomInput(rng);
+      block.rx[m] = in[m].rel_position.x();
+      block.ry[m] = in[m].rel_position.y();
+      block.vx[m] = in[m].rel_velocity.x();
+      block.vy[m] = in[m].rel_velocity.y();
+      block.theta_i[m] = in[m].theta_i;
+      block.theta_j[m] = in[m].theta_j;
+      block.omega_i[m] = in[m].omega_i;
+      block.omega_j[m] = in[m].omega_j;
+      block.dir_x[m] = in[m].rest_dir.x();
+      block.dir_y[m] = in[m].rest_dir.y();
+      block.rest_length[m] = in[m].rest_length;
+      block.axial_rigidity[m] = c.axial_rigidity;
+      block.bending_rigidity[m] = c.bending_rigidity;
+      block.damping_time[m] = tau;
+      block.inv_area[m] = c.inv_area;
+      block.bending_stress_factor[m] = c.bending_stress_factor;
+      block.shear_stress_factor[m] = c.shear_stress_factor;
+    }
+    evaluateUndamagedBlock(block, n, fibre.x(), fibre.y());
+    for (int m = 0; m < n; ++m) {
+      const double rotation = std::atan2(cross(in[m].rest_dir, in[m].rel_position), in[m].rest_dir.dot(in[m].rel_position));
+      const bool shortcut = std::abs(std::tan(rotation)) <= 0.124 && std::abs(in[m].theta_i - rotation) < 2.99 &&
+                            std::abs(in[m].theta_j - rotation) < 2.99;
+      const bool beyond = std::abs(std::tan(rotation)) > 0.126 || std::abs(in[m].theta_i - rotation) > 3.01 ||
+                          std::abs(in[m].theta_j - rotation) > 3.01;
+      if (beyond) ASSERT_NE(block.general[m], 0.0) << m;
+      if (shortcut) ASSERT_EQ(block.general[m], 0.0) << m;
+      if (block.general[m] != 0) {
+        ++flagged;
+        continue;
+      }
+      ++compared;
+      const BeamBondResult g = evaluateBeamBond(in[m], s, tau, 0);
+      ASSERT_TRUE(sameBits(block.fx[m], g.force_on_j.x()) && sameBits(block.fy[m], g.force_on_j.y()));
+      ASSERT_TRUE(sameBits(block.torque_i[m], g.torque_i) && sameBits(block.torque_j[m], g.torque_j));
+      ASSERT_TRUE(sameBits(block.max_normal[m], g.max_normal_stress));
+      ASSERT_TRUE(sameBits(block.max_normal[m], g.effective_max_normal_stress));
+      ASSERT_TRUE(sameBits(block.min_normal[m], g.min_normal_stress));
+      ASSERT_TRUE(sameBits(block.min_normal[m], g.effective_min_normal_stress));
+      ASSERT_TRUE(sameBits(block.shear[m], g.shear_stress));
+      ASSERT_TRUE(sameBits(block.shear[m], g.effective_shear_stress));
+      ASSERT_TRUE(sameBits(block.dissipation_power[m], g.dissipation_power));
+      const FibreFrameStress t = fibrePlaneTerm(-0.5 * in[m].rel_position, g.force_on_j, fibre);
+      ASSERT_TRUE(sameBits(block.stress_transverse[m], t.transverse) && sameBits(block.stress_shear[m], t.shear));
+    }
   }
+  // Both kinds occur: randomInput turns half the discs by up to 8 rad.
+  EXPECT_GT(flagged, 1000);
+  EXPECT_GT(compared, 1000);
+}
+
+// A bond that is not finite is flagged, so the general form (and the step's NaN check) sees it.
+TEST(BeamBondFastPath, BlockFlagsANonFiniteBond) {
+  BeamBlock block{};
+  block.rx[0] = NAN;
+  block.rest_length[0] = 1e-6;
+  block.dir_x[0] = 1;
+  evaluateUndamagedBlock(block, 1, 1, 0);
+  EXPECT_NE(block.general[0], 0.0);
 }
 
 // The general form x - 2 pi nearbyint(x / 2 pi), which wrapAngle short-cuts below |x| = 3.

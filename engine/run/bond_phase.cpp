@@ -1,0 +1,206 @@
+// The bond phase of the step (Simulation::bondChunk): every intact bond's beam law, failure
+// rule and softening, its terms added straight into its discs' sums.
+#include <array>
+#include <limits>
+#include <vector>
+
+#include "engine/laws/beam_block.h"
+#include "engine/laws/beam_bond.h"
+#include "engine/laws/bond_softening.h"
+#include "engine/laws/hashin_failure.h"
+#include "engine/run/disc_stress.h"
+#include "engine/run/parallel.h"
+#include "engine/run/simulation.h"
+
+namespace chipdem {
+
+// One loop per case [shared discs possible][some discs asleep][disc stress]: thread 0's bonds
+// come first, so no earlier thread reaches its discs.
+void Simulation::bondChunk(int t, int threads) {
+  using Loop = void (Simulation::*)(int, int);
+  static constexpr Loop kLoops[2][2][2] = {
+      {{&Simulation::bondLoop<false, false, false>, &Simulation::bondLoop<false, false, true>},
+       {&Simulation::bondLoop<false, true, false>, &Simulation::bondLoop<false, true, true>}},
+      {{&Simulation::bondLoop<true, false, false>, &Simulation::bondLoop<true, false, true>},
+       {&Simulation::bondLoop<true, true, false>, &Simulation::bondLoop<true, true, true>}}};
+  (this->*kLoops[t > 0][!active_.all][disc_stress_])(t, threads);
+}
+
+namespace {
+
+// Per bond type, derived once per phase.
+struct BondTypeConstants {
+  std::array<BeamSectionConstants, kBondTypeCount> section;
+  std::array<StrengthReciprocals, kBondTypeCount> strengths;
+  std::array<double, kBondTypeCount> softening_length;
+  explicit BondTypeConstants(const BondArrays& b) {
+    for (int type = 0; type < kBondTypeCount; ++type) {
+      section[type] = BeamSectionConstants(b.sections[type]);
+      strengths[type] = StrengthReciprocals(b.sections[type]);
+      softening_length[type] = effectiveSofteningLength(b.sections[type]);
+    }
+  }
+};
+
+// Intact bonds from position a of the chunk's [a, hi) into the block, with their bond indices;
+// returns the position after the last one taken.
+template <bool partial>
+long fillBlock(const World& w, const BondTypeConstants& types, const std::vector<std::int32_t>& awake,
+               long a, long hi, BeamBlock& block, std::int32_t* bonds, int& n) {
+  const ParticleArrays& p = w.particles;
+  const BondArrays& b = w.bonds;
+  n = 0;
+  for (; a < hi && n < BeamBlock::kSize; ++a) {
+    const long k = partial ? awake[a] : a;
+    if (b.broken[k]) continue;
+    const std::int32_t i = b.i[k], j = b.j[k];
+    const int type = b.type[k];
+    const BeamSectionConstants& c = types.section[type];
+    block.rx[n] = p.x[j] - p.x[i];
+    block.ry[n] = p.y[j] - p.y[i];
+    block.vx[n] = p.vx[j] - p.vx[i];
+    block.vy[n] = p.vy[j] - p.vy[i];
+    block.theta_i[n] = p.rotation[i];
+    block.theta_j[n] = p.rotation[j];
+    block.omega_i[n] = p.omega[i];
+    block.omega_j[n] = p.omega[j];
+    block.dir_x[n] = b.rest_dir_x[k];
+    block.dir_y[n] = b.rest_dir_y[k];
+    block.rest_length[n] = b.rest_length[k];
+    block.axial_rigidity[n] = c.axial_rigidity;
+    block.bending_rigidity[n] = c.bending_rigidity;
+    block.damping_time[n] = b.damping_time_by_type[type];
+    block.inv_area[n] = c.inv_area;
+    block.bending_stress_factor[n] = c.bending_stress_factor;
+    block.shear_stress_factor[n] = c.shear_stress_factor;
+    bonds[n++] = static_cast<std::int32_t>(k);
+  }
+  return a;
+}
+
+BeamBondInput blockInput(const BeamBlock& block, int m) {
+  return {Vec2(block.rx[m], block.ry[m]), Vec2(block.vx[m], block.vy[m]), block.theta_i[m],
+          block.theta_j[m], block.omega_i[m], block.omega_j[m], Vec2(block.dir_x[m], block.dir_y[m]),
+          block.rest_length[m]};
+}
+
+// The undamaged law's result from the block (the energies are not computed: NaN).
+BeamBondResult blockResult(const BeamBlock& block, int m) {
+  BeamBondResult r;
+  r.force_on_j = Vec2(block.fx[m], block.fy[m]);
+  r.torque_i = block.torque_i[m];
+  r.torque_j = block.torque_j[m];
+  r.max_normal_stress = r.effective_max_normal_stress = block.max_normal[m];
+  r.min_normal_stress = r.effective_min_normal_stress = block.min_normal[m];
+  r.shear_stress = r.effective_shear_stress = block.shear[m];
+  r.energy = r.damageable_energy = std::numeric_limits<double>::quiet_NaN();
+  r.dissipation_power = block.dissipation_power[m];
+  return r;
+}
+
+}  // namespace
+
+// Blocks of bonds: their undamaged laws together (beam_block.h), then one by one in bond order
+// the failure rule, softening and the terms into the discs' sums.
+template <bool kMayShare, bool kPartial, bool kStress>
+void Simulation::bondLoop(int t, int threads) {
+  ParticleArrays& p = w_.particles;
+  BondArrays& b = w_.bonds;
+  constexpr bool partial = kPartial;  // some discs sleep: the loop runs over the awake bonds
+  const long count = partial ? static_cast<long>(active_.bonds.size()) : static_cast<long>(b.size());
+  const double dt = params_.time_step;
+  long lo, hi;
+  chunkOf(count, t, threads, lo, hi);
+  const BondTypeConstants types(b);
+  auto& events = broken_by_thread_[t];
+  auto& shared = shared_by_thread_[t];
+  auto& softened = softened_by_thread_[t];
+  // A disc's incidences are in bond order: it is shared when its first bond lies before this
+  // chunk's first one (an earlier thread may add to its sums).
+  const long first_bond = lo < hi ? (partial ? active_.bonds[lo] : lo) : 0;
+  const auto addTerms = [&](std::int32_t q, double fx, double fy, double torque, double dissipated,
+                            const FibreFrameStress& stress) {
+    if (kMayShare && (w_.bond_incidence[w_.bond_offset[q]] >> 1) < first_bond) {
+      shared.push_back({q, fx, fy, torque, dissipated, stress.transverse, stress.shear});
+      return;
+    }
+    p.fx[q] += fx;
+    p.fy[q] += fy;
+    p.torque[q] += torque;
+    p.damping_dissipated[q] += dissipated;
+    if (kStress) {
+      bond_stress_transverse_[q] += stress.transverse;
+      bond_stress_shear_[q] += stress.shear;
+    }
+  };
+  BeamBlock block;
+  std::int32_t block_bonds[BeamBlock::kSize];
+  for (long a = lo; a < hi;) {
+    int n = 0;
+    a = fillBlock<partial>(w_, types, active_.bonds, a, hi, block, block_bonds, n);
+    evaluateUndamagedBlock(block, n, w_.fibre_direction.x(), w_.fibre_direction.y());
+    for (int m = 0; m < n; ++m) {
+      const std::int32_t k = block_bonds[m];
+      const std::int32_t i = b.i[k], j = b.j[k];
+      const int type = b.type[k];
+      const BeamSection& section = b.sections[type];
+      const BeamSectionConstants& c = types.section[type];
+      // Brittle types (no softening length) rupture at 1: no division.
+      const double kappa_f =
+          types.softening_length[type] > 0 ? ruptureIndex(types.softening_length[type], b.rest_length[k]) : 1.0;
+      const double kappa_before = b.peak_failure_index[k];
+      const double damage_before = softeningDamage(kappa_before, kappa_f);
+      const double tau = b.damping_time_by_type[type];
+      // Nearly every bond is undamaged and within the shortcuts' ranges: the block's forces,
+      // without the energies, which only a bond that breaks or starts to soften needs (it
+      // evaluates them below, rarely).
+      bool from_block = damage_before == 0 && !block.general[m];
+      BeamBondResult r = from_block ? blockResult(block, m)
+                                    : evaluateBeamBond(blockInput(block, m), c, tau, damage_before);
+      const auto energies = [&]() -> const BeamBondResult& {
+        if (from_block) r = evaluateBeamBond(blockInput(block, m), c, tau, damage_before);
+        from_block = false;
+        return r;
+      };
+      const FailureIndex f = section.failure_rule == FailureRule::BondStress
+                                 ? failureIndex(r, types.strengths[type])
+                                 : hashinFailureIndex(bondFibrePlaneStress(p, i, j), r, types.strengths[type]);
+      const FailureMode rupture = ruptureMode(f, kappa_f);
+      if (rupture != FailureMode::Intact) {
+        b.broken[k] = 1;
+        b.peak_failure_index[k] = std::max(kappa_before, f.value);
+        // The compression part stays as crack-face contact energy (see World::crack_contact).
+        const double stretch = blockInput(block, m).rel_position.norm() - b.rest_length[k];
+        const double kept = stretch < 0 ? normalSpringEnergy(-stretch, w_.crack_contact[type]) : 0.0;
+        events.push_back({k, energies().energy - kept, rupture});
+        continue;
+      }
+      if (f.value > kappa_before && f.value > 1) {
+        // Damage grows: the energy it takes out of the bond is dissipated by fracture.
+        const double damage = softeningDamage(f.value, kappa_f);
+        softened.push_back((damage - damage_before) * energies().damageable_energy);
+        b.peak_failure_index[k] = f.value;
+        r = evaluateBeamBond(blockInput(block, m), c, tau, damage);
+      } else if (f.value > kappa_before) {
+        b.peak_failure_index[k] = f.value;
+      }
+      // The bond acts at its midpoint: from either end r (x) f = -(x_j - x_i)/2 (x) f_j.
+      FibreFrameStress stress{0, 0};
+      if (kStress)
+        stress = from_block ? FibreFrameStress{block.stress_transverse[m], block.stress_shear[m]}
+                            : fibrePlaneTerm(-0.5 * Vec2(block.rx[m], block.ry[m]), r.force_on_j,
+                                             w_.fibre_direction);
+      // Next to a sleeping disc the awake one books the whole of the bond's dissipation, and
+      // the sleeping one's sums stay as they fell asleep.
+      const bool i_asleep = partial && p.asleep[i], j_asleep = partial && p.asleep[j];
+      if (!i_asleep)
+        addTerms(i, -r.force_on_j.x(), -r.force_on_j.y(), r.torque_i,
+                 (j_asleep ? 1.0 : 0.5) * r.dissipation_power * dt, stress);
+      if (!j_asleep)
+        addTerms(j, r.force_on_j.x(), r.force_on_j.y(), r.torque_j,
+                 (i_asleep ? 1.0 : 0.5) * r.dissipation_power * dt, stress);
+    }
+  }
+}
+
+}  // namespace chipdem
