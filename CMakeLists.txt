@@ -11,8 +11,9 @@ endif()
 # No -ffast-math: results must be bit-identical and NaN checks must work.
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # errno is never read: std::sqrt becomes one instruction, and loops with it vectorise
-# (engine/laws/beam_block.h). The values are the same.
-add_compile_options(-fno-math-errno)
+# (engine/laws/beam_block.cpp). The values are the same. No contraction into fused
+# multiply-adds: a kernel compiled for AVX2 gives the baseline build's bits.
+add_compile_options(-fno-math-errno -ffp-contract=off)
 
 option(CHIPDEM_BUILD_TESTS "Build the test suite" ON)
 option(CHIPDEM_BUILD_BENCH "Build the benchmarks" ON)

@@ -68,8 +68,12 @@ TEST(BeamBondFastPath, BlockIsTheGeneralFormAtZeroDamage) {
                             std::abs(in[m].theta_j - rotation) < 2.99;
       const bool beyond = std::abs(std::tan(rotation)) > 0.126 || std::abs(in[m].theta_i - rotation) > 3.01 ||
                           std::abs(in[m].theta_j - rotation) > 3.01;
-      if (beyond) ASSERT_NE(block.general[m], 0.0) << m;
-      if (shortcut) ASSERT_EQ(block.general[m], 0.0) << m;
+      if (beyond) {
+        ASSERT_NE(block.general[m], 0.0) << m;
+      }
+      if (shortcut) {
+        ASSERT_EQ(block.general[m], 0.0) << m;
+      }
       if (block.general[m] != 0) {
         ++flagged;
         continue;
