@@ -14,14 +14,24 @@ const char* bondTypeName(BondType t) {
   return "?";
 }
 
+std::int32_t BondArrays::restGeometryIndex(double length, double dir_x, double dir_y) {
+  const std::size_t searched = std::min(rest_geometries.size(), kSearchedRestGeometries);
+  for (std::size_t e = 0; e < searched; ++e) {
+    const RestGeometry& g = rest_geometries[e];
+    if (std::abs(length - g.length) <= kSharedRestTolerance * g.length &&
+        std::abs(dir_x - g.dir_x) <= kSharedRestTolerance && std::abs(dir_y - g.dir_y) <= kSharedRestTolerance)
+      return static_cast<std::int32_t>(e);
+  }
+  rest_geometries.push_back({length, dir_x, dir_y});
+  return static_cast<std::int32_t>(rest_geometries.size() - 1);
+}
+
 std::size_t BondArrays::add(std::int32_t a, std::int32_t b, BondType t, double length,
                             double dir_x, double dir_y) {
   i.push_back(a);
   j.push_back(b);
   type.push_back(static_cast<std::uint8_t>(t));
-  rest_length.push_back(length);
-  rest_dir_x.push_back(dir_x);
-  rest_dir_y.push_back(dir_y);
+  rest_geometry.push_back(restGeometryIndex(length, dir_x, dir_y));
   broken.push_back(0);
   peak_failure_index.push_back(0.0);
   return i.size() - 1;

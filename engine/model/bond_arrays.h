@@ -44,8 +44,14 @@ struct BeamSection {
 struct BondArrays {
   std::vector<std::int32_t> i, j;
   std::vector<std::uint8_t> type;       // BondType
-  std::vector<double> rest_length;      // m
-  std::vector<double> rest_dir_x, rest_dir_y;  // unit vector i -> j at t = 0
+  // The rest geometry: few distinct ones in a lattice (a length and three directions per bond
+  // type), so each bond holds an index into a table of them (4 B instead of 24).
+  struct RestGeometry {
+    double length;        // m
+    double dir_x, dir_y;  // unit vector i -> j at t = 0
+  };
+  std::vector<std::int32_t> rest_geometry;   // by bond
+  std::vector<RestGeometry> rest_geometries;  // the distinct ones
   std::vector<std::uint8_t> broken;     // 1 once failed (irreversible)
   // The failures in the order they happened (by step, then by bond): few bonds break, so the
   // mode and time are kept per failure, not per bond.
@@ -62,13 +68,25 @@ struct BondArrays {
   std::array<BeamSection, kBondTypeCount> sections;
   std::array<double, kBondTypeCount> damping_time_by_type{};
 
+  // Bonds whose lengths agree within this fraction and whose directions agree within this much
+  // share an entry (the first one's): rounding noise in the lattice's positions, far below
+  // any strain the law resolves (a prestrain of 1e-12 at most).
+  static constexpr double kSharedRestTolerance = 1e-12;
+  // The table's first entries are searched when a bond is added; beyond them (a packing with
+  // no repeated geometry) each bond adds its own entry.
+  static constexpr std::size_t kSearchedRestGeometries = 64;
+
   std::size_t size() const { return i.size(); }
+  const RestGeometry& rest(std::size_t k) const { return rest_geometries[rest_geometry[k]]; }
   // Bond k's failure: Intact and NaN while it holds (a search of the failures: not for loops).
   FailureMode failureMode(std::size_t k) const;
   double brokenTime(std::size_t k) const;
   void addFailure(std::int32_t k, FailureMode mode, double time);
   std::size_t add(std::int32_t a, std::int32_t b, BondType t, double length, double dir_x,
                   double dir_y);
+
+ private:
+  std::int32_t restGeometryIndex(double length, double dir_x, double dir_y);
 };
 
 }  // namespace chipdem

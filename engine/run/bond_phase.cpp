@@ -64,9 +64,10 @@ long fillBlock(const World& w, const BondTypeConstants& types, const std::vector
     block.theta_j[n] = p.rotation[j];
     block.omega_i[n] = p.omega[i];
     block.omega_j[n] = p.omega[j];
-    block.dir_x[n] = b.rest_dir_x[k];
-    block.dir_y[n] = b.rest_dir_y[k];
-    block.rest_length[n] = b.rest_length[k];
+    const BondArrays::RestGeometry& rest = b.rest(k);
+    block.dir_x[n] = rest.dir_x;
+    block.dir_y[n] = rest.dir_y;
+    block.rest_length[n] = rest.length;
     block.axial_rigidity[n] = c.axial_rigidity;
     block.bending_rigidity[n] = c.bending_rigidity;
     block.damping_time[n] = b.damping_time_by_type[type];
@@ -147,7 +148,7 @@ void Simulation::bondLoop(int t, int threads) {
       const BeamSectionConstants& c = types.section[type];
       // Brittle types (no softening length) rupture at 1: no division.
       const double kappa_f =
-          types.softening_length[type] > 0 ? ruptureIndex(types.softening_length[type], b.rest_length[k]) : 1.0;
+          types.softening_length[type] > 0 ? ruptureIndex(types.softening_length[type], block.rest_length[m]) : 1.0;
       const double kappa_before = b.peak_failure_index[k];
       const double damage_before = softeningDamage(kappa_before, kappa_f);
       const double tau = b.damping_time_by_type[type];
@@ -170,7 +171,7 @@ void Simulation::bondLoop(int t, int threads) {
         b.broken[k] = 1;
         b.peak_failure_index[k] = std::max(kappa_before, f.value);
         // The compression part stays as crack-face contact energy (see World::crack_contact).
-        const double stretch = blockInput(block, m).rel_position.norm() - b.rest_length[k];
+        const double stretch = blockInput(block, m).rel_position.norm() - block.rest_length[m];
         const double kept = stretch < 0 ? normalSpringEnergy(-stretch, w_.crack_contact[type]) : 0.0;
         events.push_back({k, energies().energy - kept, rupture});
         continue;

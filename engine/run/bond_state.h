@@ -18,11 +18,11 @@ inline BeamBondInput bondInput(const World& w, std::int32_t k) {
   const std::int32_t i = b.i[k], j = b.j[k];
   return {Vec2(p.x[j] - p.x[i], p.y[j] - p.y[i]), Vec2(p.vx[j] - p.vx[i], p.vy[j] - p.vy[i]),
           p.rotation[i], p.rotation[j], p.omega[i], p.omega[j],
-          Vec2(b.rest_dir_x[k], b.rest_dir_y[k]), b.rest_length[k]};
+          Vec2(b.rest(k).dir_x, b.rest(k).dir_y), b.rest(k).length};
 }
 
 inline double bondDamage(const BondArrays& b, std::int32_t k) {
-  return softeningDamage(b.peak_failure_index[k], ruptureIndex(b.sections[b.type[k]], b.rest_length[k]));
+  return softeningDamage(b.peak_failure_index[k], ruptureIndex(b.sections[b.type[k]], b.rest(k).length));
 }
 
 // The bond's result at the current state (its damping at the current velocities).

@@ -40,7 +40,7 @@ double ejectionSpeedBound(const World& w, double cutting_speed) {
   const std::vector<double>& m = w.particles.mass;
   double recoil = 0;
   for (std::size_t k = 0; k < b.size(); ++k)
-    recoil = std::max(recoil, recoilSpeed(b.sections[b.type[k]], b.rest_length[k],
+    recoil = std::max(recoil, recoilSpeed(b.sections[b.type[k]], b.rest(k).length,
                                           std::min(m[b.i[k]], m[b.j[k]])));
   return 2 * recoil + 2 * cutting_speed;
 }

@@ -13,7 +13,7 @@ namespace {
 double interactionRange(const World& w) {
   double r_max = 0, l_max = 0;
   for (const double r : w.particles.radius) r_max = std::max(r_max, r);
-  for (const double l : w.bonds.rest_length) l_max = std::max(l_max, l);
+  for (const auto& g : w.bonds.rest_geometries) l_max = std::max(l_max, g.length);
   return 1.1 * std::max(2 * r_max, l_max);
 }
 

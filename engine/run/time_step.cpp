@@ -21,7 +21,7 @@ CriticalStep criticalTimeStep(const World& w, int contact_coordination) {
     for (std::int32_t e = w.bond_offset[q]; e < w.bond_offset[q + 1]; ++e) {
       const std::int32_t k = w.bond_incidence[e] >> 1;
       const BeamSection& s = b.sections[b.type[k]];
-      const double L = b.rest_length[k];
+      const double L = b.rest(k).length;
       const double ka = s.youngs_modulus * s.area() / L;
       const double ei = s.youngs_modulus * s.secondMoment();
       const double ks = 12 * ei / (L * L * L), kc = 6 * ei / (L * L), kr = ei / L;

@@ -50,7 +50,7 @@ void World::deriveCrackContacts() {
     // Rest length of lattice bonds is the sum of the radii; take the first bond of the type.
     double length = 0;
     for (std::size_t k = 0; k < bonds.size() && length == 0; ++k)
-      if (bonds.type[k] == t) length = bonds.rest_length[k];
+      if (bonds.type[k] == t) length = bonds.rest(k).length;
     if (length > 0) {
       const double ratio = particle_contact.normal_stiffness > 0
                                ? particle_contact.tangential_stiffness / particle_contact.normal_stiffness
