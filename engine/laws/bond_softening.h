@@ -40,15 +40,20 @@ struct StrengthReciprocals {
 };
 
 // Crushing: the most compressive normal stress over the compressive strength (0 without one).
-inline double compressionIndex(const BeamBondResult& r, const StrengthReciprocals& s) {
-  return s.compressive > 0 ? -r.effective_min_normal_stress * s.compressive : 0.0;
+inline double compressionIndex(double effective_min_normal_stress, const StrengthReciprocals& s) {
+  return s.compressive > 0 ? -effective_min_normal_stress * s.compressive : 0.0;
 }
 
-inline FailureIndex failureIndex(const BeamBondResult& r, const StrengthReciprocals& s) {
-  FailureIndex f{r.effective_max_normal_stress * s.tensile, FailureMode::Tensile, compressionIndex(r, s)};
-  const double shear = r.effective_shear_stress * s.shear;
+// From the undamaged bond's stresses (BeamBondResult's effective_*), Pa.
+inline FailureIndex failureIndex(double max_normal, double min_normal, double shear_stress,
+                                 const StrengthReciprocals& s) {
+  FailureIndex f{max_normal * s.tensile, FailureMode::Tensile, compressionIndex(min_normal, s)};
+  const double shear = shear_stress * s.shear;
   if (shear > f.value) f.value = shear, f.mode = FailureMode::Shear;
   return f;
+}
+inline FailureIndex failureIndex(const BeamBondResult& r, const StrengthReciprocals& s) {
+  return failureIndex(r.effective_max_normal_stress, r.effective_min_normal_stress, r.effective_shear_stress, s);
 }
 inline FailureIndex failureIndex(const BeamBondResult& r, const BeamSection& s) {
   return failureIndex(r, StrengthReciprocals(s));

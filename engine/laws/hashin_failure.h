@@ -52,12 +52,17 @@ inline double hashinMatrixIndex(const FibreFrameStress& s, double transverse_str
   return hashinTerms(s, r).index();
 }
 
-// The failure index of a HashinMatrix bond: the mode is the larger of the two terms.
-inline FailureIndex hashinFailureIndex(const FibreFrameStress& local, const BeamBondResult& r,
+// The failure index of a HashinMatrix bond: the mode is the larger of the two terms; crushing
+// from the bond's undamaged most compressive stress, Pa.
+inline FailureIndex hashinFailureIndex(const FibreFrameStress& local, double min_normal,
                                        const StrengthReciprocals& s) {
   const HashinTerms t = hashinTerms(local, s);
   return {t.index(), t.transverse >= t.shear ? FailureMode::Tensile : FailureMode::Shear,
-          compressionIndex(r, s)};
+          compressionIndex(min_normal, s)};
+}
+inline FailureIndex hashinFailureIndex(const FibreFrameStress& local, const BeamBondResult& r,
+                                       const StrengthReciprocals& s) {
+  return hashinFailureIndex(local, r.effective_min_normal_stress, s);
 }
 inline FailureIndex hashinFailureIndex(const FibreFrameStress& local, const BeamBondResult& r,
                                        const BeamSection& s) {

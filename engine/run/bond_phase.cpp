@@ -145,6 +145,26 @@ void Simulation::bondLoop(int t, int threads) {
       const std::int32_t i = b.i[k], j = b.j[k];
       const int type = b.type[k];
       const BeamSection& section = b.sections[type];
+      const bool i_asleep = partial && p.asleep[i], j_asleep = partial && p.asleep[j];
+      // The common case first: an undamaged bond within the shortcuts' ranges that stays below
+      // its strength (index < 1: neither ruptures nor starts to soften, whatever kappa_f is)
+      // takes the block's outputs as they are.
+      if (b.peak_failure_index[k] <= 1 && block.general[m] == 0) {
+        const FailureIndex f =
+            section.failure_rule == FailureRule::BondStress
+                ? failureIndex(block.max_normal[m], block.min_normal[m], block.shear[m], types.strengths[type])
+                : hashinFailureIndex(bondFibrePlaneStress(p, i, j), block.min_normal[m], types.strengths[type]);
+        if (f.value < 1 && f.compression < 1) {
+          if (f.value > b.peak_failure_index[k]) b.peak_failure_index[k] = f.value;
+          const FibreFrameStress stress{kStress ? block.stress_transverse[m] : 0.0, kStress ? block.stress_shear[m] : 0.0};
+          const double power = block.dissipation_power[m];
+          if (!i_asleep)
+            addTerms(i, -block.fx[m], -block.fy[m], block.torque_i[m], (j_asleep ? 1.0 : 0.5) * power * dt, stress);
+          if (!j_asleep)
+            addTerms(j, block.fx[m], block.fy[m], block.torque_j[m], (i_asleep ? 1.0 : 0.5) * power * dt, stress);
+          continue;
+        }
+      }
       const BeamSectionConstants& c = types.section[type];
       // Brittle types (no softening length) rupture at 1: no division.
       const double kappa_f =
@@ -193,7 +213,6 @@ void Simulation::bondLoop(int t, int threads) {
                                              w_.fibre_direction);
       // Next to a sleeping disc the awake one books the whole of the bond's dissipation, and
       // the sleeping one's sums stay as they fell asleep.
-      const bool i_asleep = partial && p.asleep[i], j_asleep = partial && p.asleep[j];
       if (!i_asleep)
         addTerms(i, -r.force_on_j.x(), -r.force_on_j.y(), r.torque_i,
                  (j_asleep ? 1.0 : 0.5) * r.dissipation_power * dt, stress);
