@@ -39,9 +39,10 @@ struct StrengthReciprocals {
         compressive(s.compressive_strength > 0 ? 1 / s.compressive_strength : 0.0) {}
 };
 
-// Crushing: the most compressive normal stress over the compressive strength (0 without one).
+// Crushing: the most compressive normal stress over the compressive strength (+-0 without one:
+// the reciprocal is 0, and the index never reaches 1).
 inline double compressionIndex(double effective_min_normal_stress, const StrengthReciprocals& s) {
-  return s.compressive > 0 ? -effective_min_normal_stress * s.compressive : 0.0;
+  return -effective_min_normal_stress * s.compressive;
 }
 
 // From the undamaged bond's stresses (BeamBondResult's effective_*), Pa.

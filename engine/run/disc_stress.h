@@ -55,6 +55,9 @@ inline void addFibrePlaneTerm(FibreFrameStress& sum, Vec2 r, Vec2 f, Vec2 fibre)
 // stress; a bond between two clamped discs reads zero (both ends prescribed: its failure would
 // change nothing).
 inline FibreFrameStress bondFibrePlaneStress(const ParticleArrays& p, std::int32_t i, std::int32_t j) {
+  if (!(p.clamped[i] | p.clamped[j]))  // the common case: (1 a + 1 b) / 2, the same bits
+    return {(p.fibre_plane_normal_stress[i] + p.fibre_plane_normal_stress[j]) * 0.5,
+            (p.fibre_plane_shear_stress[i] + p.fibre_plane_shear_stress[j]) * 0.5};
   const double wi = p.clamped[i] ? 0.0 : 1.0, wj = p.clamped[j] ? 0.0 : 1.0;
   if (wi + wj == 0) return {0, 0};
   const double inv = wi + wj == 2 ? 0.5 : 1.0;  // 1 / (wi + wj) without the divider
