@@ -2,15 +2,13 @@
 
 namespace chipdem {
 
-void PairList::resizeOutputs() {
-  const std::size_t n = size();
-  for (auto* v : {&force_x, &force_y, &torque_i, &torque_j, &damping_power, &friction_work})
-    v->assign(n, 0.0);
+void PairList::resizeOutputs(bool forces) {
+  const std::size_t n = forces ? size() : 0;
+  for (auto* v : {&force_x, &force_y}) v->assign(n, 0.0);
 }
 
 void PairList::releaseOutputs() {
-  for (auto* v : {&force_x, &force_y, &torque_i, &torque_j, &damping_power, &friction_work})
-    *v = {};
+  for (auto* v : {&force_x, &force_y}) *v = {};
   offset = {};
   incidence = {};
 }

@@ -14,18 +14,17 @@ struct PairList {
   std::vector<std::int32_t> bond;      // the broken bond that joined the pair, -1 if none
   std::vector<double> spring;          // tangential spring xi, m
   std::vector<double> dashpot;         // of the normal law for the pair's masses, N s/m (derived)
-  // Written by the contact phase each step, one entry per pair.
-  std::vector<double> force_x, force_y;   // on j (i gets the opposite)
-  std::vector<double> torque_i, torque_j;
-  std::vector<double> damping_power;      // W
-  std::vector<double> friction_work;      // J in this step
-  // The gather index: for particle p, entries [offset[p], offset[p+1]) of `incidence`, each
-  // 2*k + (0 if p is i, 1 if p is j), k the pair.
+  // The force on j of this step (i gets the opposite), N: only while some bond type fails on
+  // the disc stress (discStress reads it), else empty. The contact phase adds every other
+  // term straight into the discs' sums.
+  std::vector<double> force_x, force_y;
+  // Each disc's pairs: for particle p, entries [offset[p], offset[p+1]) of `incidence`, each
+  // 2*k + (0 if p is i, 1 if p is j), k the pair, ascending.
   std::vector<std::int32_t> offset, incidence;
   bool has_cracks = false;  // some pair has a bond (broken): not every pair has the particles' law
 
   std::size_t size() const { return i.size(); }
-  void resizeOutputs();
+  void resizeOutputs(bool forces);  // forces: keep each pair's force (the disc stress)
   void releaseOutputs();  // before a rebuild: peak memory
 };
 

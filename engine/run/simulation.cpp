@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "engine/geometry/cell_list.h"
 #include "engine/laws/beam_bond.h"
@@ -27,75 +28,6 @@ using Normal = LinearDashpotNormal;
 using Tangential = IncrementalCoulombTangential;
 
 double pairReducedMass(double a, double b) { return a * b / (a + b); }
-
-// [lo, hi) of n for thread t of a team of `threads`: contiguous chunks in thread order, so
-// whatever is gathered per chunk in thread order comes out in index order.
-void chunkOf(long n, int t, int threads, long& lo, long& hi) {
-  lo = n * t / threads;
-  hi = n * (t + 1) / threads;
-}
-
-// The forces of pairs pair(lo) .. pair(hi - 1) of this step into their outputs; returns the
-// largest overlap beyond `overlap_limit` times the smaller radius, m (0 when none is beyond).
-// One loop for the contact phase and for the pairs that join in a step, so that it is inlined
-// in both. The arrays' base pointers are locals: the stores cannot change them, so the loop
-// does not reload them. Without crack-face pairs (`cracks` false: no listed pair has a bond)
-// every pair has the particles' law, read once.
-template <bool cracks, class PairAt>
-double pairContactForces(World& w, long lo, long hi, double dt, double overlap_limit, PairAt pair) {
-  const ParticleArrays& p = w.particles;
-  PairList& c = w.pairs;
-  const double *x = p.x.data(), *y = p.y.data(), *vx = p.vx.data(), *vy = p.vy.data();
-  const double *omega = p.omega.data(), *radius = p.radius.data(), *dashpot = c.dashpot.data();
-  const std::int32_t *pi = c.i.data(), *pj = c.j.data(), *bond = c.bond.data();
-  double *spring = c.spring.data(), *force_x = c.force_x.data(), *force_y = c.force_y.data();
-  double *torque_i = c.torque_i.data(), *torque_j = c.torque_j.data();
-  double *damping_power = c.damping_power.data(), *friction_work = c.friction_work.data();
-  const ContactParams particle_law = w.particle_contact;
-  const auto lawOf = [&](long k) -> const ContactParams& {
-    return cracks ? w.contactLawFor(bond[k]) : particle_law;
-  };
-  double excess = 0;
-  for (long a = lo; a < hi; ++a) {
-    const long k = pair(a);
-    const std::int32_t i = pi[k], j = pj[k];
-    const Vec2 d(x[j] - x[i], y[j] - y[i]);
-    const double reach = radius[i] + radius[j];
-    const double dist_sq = d.squaredNorm();
-    if (dist_sq >= reach * reach) {
-      force_x[k] = force_y[k] = torque_i[k] = torque_j[k] = 0;
-      damping_power[k] = friction_work[k] = 0;
-      // Separation releases the tangential spring.
-      if (spring[k] != 0) {
-        friction_work[k] = 0.5 * lawOf(k).tangential_stiffness * spring[k] * spring[k];
-        spring[k] = 0;
-      }
-      continue;
-    }
-    const ContactParams& law = lawOf(k);
-    const double dist = std::sqrt(dist_sq);
-    const double overlap = reach - dist;
-    const Vec2 nrm = d / dist, tan = perp(nrm);
-    // Contact point mid-overlap: lever arms sum to the centre distance, so the pair's torques
-    // conserve angular momentum exactly.
-    const double arm_i = radius[i] - 0.5 * overlap, arm_j = radius[j] - 0.5 * overlap;
-    const Vec2 v_rel = Vec2(vx[j] - vx[i], vy[j] - vy[i]) - (omega[j] * arm_j + omega[i] * arm_i) * tan;
-    const NormalResult fn = Normal::evaluate(overlap, -v_rel.dot(nrm), dashpot[k], law);
-    const TangentialResult ft = Tangential::evaluate(spring[k], {v_rel.dot(tan), fn.force, dt}, law);
-    spring[k] = ft.spring;
-    const Vec2 f = fn.force * nrm + ft.force * tan;
-    force_x[k] = f.x();
-    force_y[k] = f.y();
-    torque_i[k] = -arm_i * ft.force;
-    torque_j[k] = -arm_j * ft.force;
-    damping_power[k] = fn.damping_power;
-    friction_work[k] = ft.friction_work;
-    // No division: the overlap is checked against the limit, and only a step beyond it looks
-    // for the worst pair (checkInvariants).
-    excess = std::max(excess, overlap - overlap_limit * std::min(radius[i], radius[j]));
-  }
-  return excess;
-}
 
 }  // namespace
 
@@ -190,7 +122,7 @@ void Simulation::restoreState(const SimulationState& s) {
     }
   overlap_excess_ = 0;  // recomputed by the next contact phase
   last_broken_.clear();
-  w_.pairs.resizeOutputs();
+  w_.pairs.resizeOutputs(disc_stress_);
 }
 
 // Every thread's lists, not only the coming team's: a step with fewer threads than the last
@@ -198,6 +130,8 @@ void Simulation::restoreState(const SimulationState& s) {
 void Simulation::clearThreadLists() {
   for (auto& events : broken_by_thread_) events.clear();
   for (auto& shared : shared_by_thread_) shared.clear();
+  for (auto& shared : shared_contacts_by_thread_) shared.clear();
+  joined_terms_.clear();
   for (auto& softened : softened_by_thread_) softened.clear();
 }
 
@@ -205,6 +139,7 @@ void Simulation::sizeThreadScratch() {
   const std::size_t threads = static_cast<std::size_t>(omp_get_max_threads());
   if (broken_by_thread_.size() < threads) broken_by_thread_.resize(threads);
   if (shared_by_thread_.size() < threads) shared_by_thread_.resize(threads);
+  if (shared_contacts_by_thread_.size() < threads) shared_contacts_by_thread_.resize(threads);
   if (softened_by_thread_.size() < threads) softened_by_thread_.resize(threads);
   if (disp_by_thread_.size() < threads) disp_by_thread_.resize(threads);
   if (bad_by_thread_.size() < threads) bad_by_thread_.resize(threads);
@@ -415,7 +350,7 @@ void Simulation::rebuildPairs() {
   w_.pairs = std::move(next);
   x_at_build_ = p.x;
   y_at_build_ = p.y;
-  w_.pairs.resizeOutputs();  // rewritten by every contact phase before the gather reads them
+  w_.pairs.resizeOutputs(disc_stress_);  // rewritten by every contact phase
   rebuildGatherIndex();
   sleeping_max_disp_sq_ = 0;
   ++list_builds_;
@@ -442,12 +377,12 @@ void Simulation::addBrokenBondPairs() {
                added_.end());
   PairList& c = w_.pairs;
   const std::size_t n_old = c.size(), n_new = n_old + added_.size();
-  std::vector<double>* outputs[] = {&c.force_x, &c.force_y, &c.torque_i, &c.torque_j, &c.damping_power,
-                                    &c.friction_work};
+  std::vector<double>* outputs[] = {&c.force_x, &c.force_y};  // empty without the disc stress
   for (auto* v : {&c.i, &c.j, &c.bond}) v->resize(n_new);
   c.spring.resize(n_new);
   c.dashpot.resize(n_new);
-  for (auto* v : outputs) v->resize(n_new);
+  if (disc_stress_)
+    for (auto* v : outputs) v->resize(n_new);
   // Merge from the back, in place; this step's outputs move with their pairs.
   std::size_t from = n_old, add = added_.size(), to = n_new;
   double excess = 0;
@@ -461,7 +396,8 @@ void Simulation::addBrokenBondPairs() {
       c.bond[to] = c.bond[from];
       c.spring[to] = c.spring[from];
       c.dashpot[to] = c.dashpot[from];
-      for (auto* v : outputs) (*v)[to] = (*v)[from];
+      if (disc_stress_)
+        for (auto* v : outputs) (*v)[to] = (*v)[from];
     } else {
       --add;
       c.i[to] = q.i;
@@ -476,7 +412,8 @@ void Simulation::addBrokenBondPairs() {
   rebuildGatherIndex();
 }
 
-// The gather index of the pairs; after a list build and after a step that broke bonds.
+// Each disc's pairs (the contact phase reads a disc's first pair, discStress all of them);
+// after a list build and after a step that broke bonds.
 void Simulation::rebuildGatherIndex() {
   PairList& c = w_.pairs;
   const std::size_t n = w_.particles.size();
@@ -655,24 +592,32 @@ void Simulation::addExternalLoadsToChunk(long lo, long hi) {
     }
 }
 
-// The shared discs' terms, in thread order and each thread's in bond order, for the discs of
-// the gather chunk [lo, hi) (awake positions): after the bond phase's barrier.
-void Simulation::addSharedBondTerms(long lo, long hi) {
+// The terms that waited for the gather, for the discs of its chunk [lo, hi) (awake positions),
+// after the force barrier: the bonds' shared terms (in thread order, each thread's in bond
+// order), then the contacts' (in thread order, each in pair order), then the joined pairs'.
+void Simulation::addDeferredTerms(long lo, long hi) {
   if (lo >= hi) return;
-  ParticleArrays& p = w_.particles;
   const std::int32_t first = activeParticle(lo), last = activeParticle(hi - 1);
-  for (const auto& shared : shared_by_thread_)
-    for (const SharedBondTerm& s : shared)
-      if (s.disc >= first && s.disc <= last) {
-        p.fx[s.disc] += s.fx;
-        p.fy[s.disc] += s.fy;
-        p.torque[s.disc] += s.torque;
-        p.damping_dissipated[s.disc] += s.dissipated;
-        if (disc_stress_) {
-          bond_stress_transverse_[s.disc] += s.stress_transverse;
-          bond_stress_shear_[s.disc] += s.stress_shear;
-        }
+  for (const auto& shared : shared_by_thread_) addDeferred(shared, first, last);
+  for (const auto& shared : shared_contacts_by_thread_) addDeferred(shared, first, last);
+  addDeferred(joined_terms_, first, last);
+}
+
+template <class Term>
+void Simulation::addDeferred(const std::vector<Term>& terms, std::int32_t first, std::int32_t last) {
+  ParticleArrays& p = w_.particles;
+  for (const Term& s : terms)
+    if (s.disc >= first && s.disc <= last) {
+      p.fx[s.disc] += s.fx;
+      p.fy[s.disc] += s.fy;
+      p.torque[s.disc] += s.torque;
+      p.damping_dissipated[s.disc] += s.dissipated;
+      if constexpr (std::is_same_v<Term, SharedContactTerm>) p.friction_dissipated[s.disc] += s.friction;
+      if (disc_stress_) {
+        bond_stress_transverse_[s.disc] += s.stress_transverse;
+        bond_stress_shear_[s.disc] += s.stress_shear;
       }
+    }
 }
 
 // Sequential, after the force phases: broken bonds in bond order (released elastic energy goes
@@ -696,29 +641,6 @@ void Simulation::finishForces() {
   overlap_excess_ = excess;
 }
 
-double Simulation::pairContact(long k) {
-  return pairContactForces<true>(w_, k, k + 1, params_.time_step, params_.max_overlap_fraction,
-                                 [](long a) { return a; });
-}
-
-void Simulation::contactChunk(int t, int threads) {
-  const long n = static_cast<long>(active_.all ? w_.pairs.size() : active_.pairs.size());
-  long lo, hi;
-  chunkOf(n, t, threads, lo, hi);
-  const double dt = params_.time_step;
-  const std::vector<std::int32_t>& awake = active_.pairs;
-  const double limit = params_.max_overlap_fraction;
-  const auto all = [](long a) { return a; };
-  const auto some = [&](long a) { return static_cast<long>(awake[a]); };
-  double& excess = excess_by_thread_[t];
-  if (w_.pairs.has_cracks)
-    excess = active_.all ? pairContactForces<true>(w_, lo, hi, dt, limit, all)
-                         : pairContactForces<true>(w_, lo, hi, dt, limit, some);
-  else
-    excess = active_.all ? pairContactForces<false>(w_, lo, hi, dt, limit, all)
-                         : pairContactForces<false>(w_, lo, hi, dt, limit, some);
-}
-
 void Simulation::gatherAndKickChunk(int t, int threads, bool kick) {
   // Compiled twice: without sleeping discs the loop has no test for them.
   if (disc_stress_) {
@@ -733,60 +655,34 @@ void Simulation::gatherAndKickChunk(int t, int threads, bool kick) {
 template <bool partial, bool kStress>
 void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
   ParticleArrays& p = w_.particles;
-  const PairList& c = w_.pairs;
   const ToolState& tool = w_.tool;
   const double dt = params_.time_step, damping = params_.global_damping, half = 0.5 * dt;
   long lo, hi;
   chunkOf(activeParticleCount(), t, threads, lo, hi);
-  // Next to a sleeping disc (`partial`) an awake one books the whole of a contact's dissipation
-  // (the sleeping end books nothing).
   // The tool's candidates are ascending: walk them beside the chunk's discs.
   const std::vector<std::int32_t>& cand = tool.candidates;
   std::size_t next_cand =
       lo < hi ? std::lower_bound(cand.begin(), cand.end(), activeParticle(lo)) - cand.begin() : cand.size();
-  addSharedBondTerms(lo, hi);
+  addDeferredTerms(lo, hi);
   for (long a = lo; a < hi; ++a) {
     const long q = activeParticle(a);
-    // The external load and the bonds' terms are in the sums already (bond phase).
+    // The external load, the bonds' and the contacts' terms are in the sums already.
     double fx = p.fx[q], fy = p.fy[q], tq = p.torque[q];
-    double dissipated = 0, friction = 0;
-    // Only kStress: the disc stress (disc_stress.h) from the bonds' terms, the contacts' and
+    // Only kStress: the disc stress (disc_stress.h) from the bonds' and contacts' terms and
     // the tool's, read by the next step's bond phase. Sleeping discs keep theirs.
     FibreFrameStress stress{0, 0};
     if (kStress) {
       stress = {bond_stress_transverse_[q], bond_stress_shear_[q]};
       bond_stress_transverse_[q] = bond_stress_shear_[q] = 0;
     }
-    for (std::int32_t e = c.offset[q]; e < c.offset[q + 1]; ++e) {
-      const std::int32_t o = c.incidence[e] >> 1;  // the pair
-      const bool is_j = c.incidence[e] & 1;
-      fx += is_j ? c.force_x[o] : -c.force_x[o];
-      fy += is_j ? c.force_y[o] : -c.force_y[o];
-      tq += is_j ? c.torque_j[o] : c.torque_i[o];
-      const double share =
-          (partial && p.asleep[is_j ? c.i[o] : c.j[o]]) ? 1.0 : 0.5;
-      dissipated += share * c.damping_power[o] * dt;
-      friction += share * c.friction_work[o];
-      if (kStress && (c.force_x[o] != 0 || c.force_y[o] != 0)) {
-        // A contact acts mid-overlap, at arm_i along n from i and arm_j against n from j:
-        // both ends give -arm n (x) f_j.
-        const std::int32_t i = c.i[o], j = c.j[o];
-        const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
-        const double dist = std::sqrt(dx * dx + dy * dy);
-        const double overlap = p.radius[i] + p.radius[j] - dist;
-        const double arm = (is_j ? p.radius[j] : p.radius[i]) - 0.5 * overlap;
-        addFibrePlaneTerm(stress, Vec2(-arm * dx / dist, -arm * dy / dist),
-                          Vec2(c.force_x[o], c.force_y[o]), w_.fibre_direction);
-      }
-    }
     if (damping > 0 && !p.clamped[q]) {
       const double inertia = 0.5 * p.mass[q] * p.radius[q] * p.radius[q];
       fx -= damping * p.mass[q] * p.vx[q];
       fy -= damping * p.mass[q] * p.vy[q];
       tq -= damping * inertia * p.omega[q];
-      dissipated += damping * dt *
-                    (p.mass[q] * (p.vx[q] * p.vx[q] + p.vy[q] * p.vy[q]) +
-                     inertia * p.omega[q] * p.omega[q]);
+      p.damping_dissipated[q] += damping * dt *
+                                 (p.mass[q] * (p.vx[q] * p.vx[q] + p.vy[q] * p.vy[q]) +
+                                  inertia * p.omega[q] * p.omega[q]);
     }
     while (next_cand < cand.size() && cand[next_cand] < q) ++next_cand;
     if (next_cand < cand.size() && cand[next_cand] == q) {
@@ -804,8 +700,6 @@ void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
     p.fx[q] = fx;
     p.fy[q] = fy;
     p.torque[q] = tq;
-    p.damping_dissipated[q] += dissipated;
-    p.friction_dissipated[q] += friction;
     if (kStress) {
       const double inv_volume = 1 / discCellVolume(p.radius[q], w_.thickness);
       p.fibre_plane_normal_stress[q] = stress.transverse * inv_volume;

@@ -99,9 +99,14 @@ class Simulation {
   void bondLoop(int t, int threads);
   void resetForceSums();       // the constructor's: zero sums, the external loads added
   void addExternalLoadsToChunk(long lo, long hi);  // the drift chunk's discs (awake positions)
-  void addSharedBondTerms(long lo, long hi);  // into the gather chunk's discs
+  void addDeferredTerms(long lo, long hi);  // into the gather chunk's discs
+  template <class Term>
+  void addDeferred(const std::vector<Term>& terms, std::int32_t first, std::int32_t last);
   void computeToolForces();
   void contactChunk(int t, int threads);
+  struct SharedContactTerm;
+  template <bool kCracks, bool kPartial, bool kStress, class PairAt, class Owns>
+  double contactLoop(long lo, long hi, PairAt pair, Owns owns, std::vector<SharedContactTerm>& deferred);
   void gatherAndKickChunk(int t, int threads, bool kick);
   template <bool partial, bool kStress>
   void gatherAndKickLoop(int t, int threads, bool kick);
@@ -151,6 +156,17 @@ class Simulation {
     double stress_transverse, stress_shear;  // N m: the bond's term of the disc stress (x V)
   };
   std::vector<std::vector<SharedBondTerm>> shared_by_thread_;
+  // The contact phase adds each contact's terms straight into its discs' sums, in pair order,
+  // where the thread owns the disc (engine/run/contact_phase.cpp); the others wait here, and
+  // the gather adds them after the bonds' shared terms, in thread order, then the terms of
+  // the pairs that joined after the phase (bonds broken in the step).
+  struct SharedContactTerm {
+    std::int32_t disc;
+    double fx, fy, torque, dissipated, friction;  // N, N, N m, J (damping), J (friction)
+    double stress_transverse, stress_shear;       // N m: the contact's term of the disc stress
+  };
+  std::vector<std::vector<SharedContactTerm>> shared_contacts_by_thread_;
+  std::vector<SharedContactTerm> joined_terms_;
   // The bonds' terms of each disc's fibre-plane traction times its volume, N m (only when
   // disc_stress_); the gather adds the contacts' and the tool's, divides and zeroes them.
   std::vector<double> bond_stress_transverse_, bond_stress_shear_;
@@ -159,7 +175,7 @@ class Simulation {
   std::vector<double> disp_by_thread_, excess_by_thread_;
   std::vector<long> bad_by_thread_;
   double tool_overlap_excess_ = 0;  // m
-  std::vector<std::int32_t> index_fill_;  // scratch of rebuildContactIndex
+  std::vector<std::int32_t> index_fill_;  // scratch of rebuildGatherIndex
   std::vector<CandidatePair> added_;      // scratch of addBrokenBondPairs
   double overlap_excess_ = 0;  // of the last step, m
   // Energy accounts not held per particle.

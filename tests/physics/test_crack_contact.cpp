@@ -105,8 +105,9 @@ TEST(CrackContact, ThePairJoinsTheContactListInTheStepItsBondBreaks) {
   EXPECT_EQ(w.pairs.bond[0], 0);
   const double overlap = kD - (w.particles.x[1] - w.particles.x[0]);
   ASSERT_GT(overlap, 0);
-  // Undamped, head-on: the force on disc 1 is the crack spring's, along +x (away from disc 0).
-  EXPECT_DOUBLE_EQ(w.pairs.force_x[0],
+  // Undamped, head-on: the force on disc 1 is the crack spring's, along +x (away from disc 0);
+  // the broken bond adds nothing, so it is the disc's whole force.
+  EXPECT_DOUBLE_EQ(w.particles.fx[1],
                    normalSpringForce(overlap, w.crack_contact[static_cast<int>(BondType::Matrix)]));
 }
 

@@ -1,0 +1,96 @@
+// A granular packing (no bonds): the contact phase adds each contact straight into its discs'
+// sums where the thread owns the disc and defers the rest to the gather
+// (engine/run/contact_phase.cpp). The result must not depend on the team: positions,
+// velocities and every disc's dissipation accounts bit for bit on 1, 2 and 3 threads. And the
+// accounts must close: what the contacts dissipate is what the discs lose.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstdint>
+
+#include "engine/run/simulation.h"
+
+namespace chipdem {
+namespace {
+
+constexpr double kRadius = 0.5e-3, kThickness = 1e-3, kDensity = 1600;  // m, m, kg/m^3
+
+// A dense triangular packing of 40 x 40 discs, slightly compressed, with random velocities
+// and spins (a fixed seed): more than kParallelMinParticles, so a team runs the step.
+World packing() {
+  World w;
+  w.thickness = kThickness;
+  const double a = 2 * kRadius * 0.999, row = a * std::sqrt(3.0) / 2;
+  std::uint64_t s = 12345;
+  const auto uniform = [&s] {  // in [-1, 1)
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(s >> 11) * 0x1.0p-52 - 1;
+  };
+  for (int r = 0; r < 40; ++r)
+    for (int c = 0; c < 40; ++c) {
+      const std::size_t k =
+          w.particles.add((c + 0.5 * (r % 2)) * a, r * row, kRadius, kDensity, kThickness, ParticleKind::Fibre);
+      w.particles.vx[k] = 0.5 * uniform();
+      w.particles.vy[k] = 0.5 * uniform();
+      w.particles.omega[k] = 0.5 / kRadius * uniform();
+    }
+  w.particle_contact = ContactParams{1e5, 2.0 / 7.0 * 1e5, 0.05, 0.5};
+  w.finaliseBonds();
+  return w;
+}
+
+struct PackingRun {
+  World world = packing();
+  EnergySnapshot initial, final;
+};
+
+// dt = 2e-7 s is about 1/40 of a binary contact's duration (bench/compare_lammps.cpp).
+void runOn(int threads, int steps, PackingRun& r, double time_step = 2e-7) {
+  omp_set_num_threads(threads);
+  Simulation sim(r.world, SimulationParams{time_step, 0.0, 1e-4, 0.5, {}, {}});
+  r.initial = sim.energy();
+  for (int s = 0; s < steps; ++s) sim.step();
+  r.final = sim.energy();
+  omp_set_num_threads(omp_get_num_procs());
+}
+
+// (stored + dissipated - initial stored) / dissipated at the end.
+double balanceMiss(const PackingRun& r) {
+  return (r.final.stored() + r.final.dissipated() - r.initial.stored()) / r.final.dissipated();
+}
+
+TEST(GranularThreads, OneTwoAndThreeThreadsGiveBitIdenticalDiscsAndAccounts) {
+  PackingRun one, two, three;
+  runOn(1, 150, one);
+  runOn(2, 150, two);
+  runOn(3, 150, three);
+  for (const PackingRun* r : {&two, &three}) {
+    const ParticleArrays &a = one.world.particles, &b = r->world.particles;
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(a.vy, b.vy);
+    EXPECT_EQ(a.omega, b.omega);
+    EXPECT_EQ(a.fx, b.fx);
+    EXPECT_EQ(a.torque, b.torque);
+    EXPECT_EQ(a.damping_dissipated, b.damping_dissipated);
+    EXPECT_EQ(a.friction_dissipated, b.friction_dissipated);
+  }
+  EXPECT_GT(one.final.damping_dissipated, 0);
+  EXPECT_GT(one.final.friction_dissipated, 0);
+}
+
+TEST(GranularThreads, TheDissipatedEnergyIsWhatTheDiscsLose) {
+  // No work is done on the packing: stored + dissipated stays the initial stored energy up to
+  // the integrator's error, which is first order in dt / t_contact (the dashpot's power is
+  // booked at the half-step velocities): halving the step halves the miss. A contact end that
+  // did not book its share would miss by a fixed part of the dissipated energy, at any step.
+  PackingRun coarse, fine;
+  runOn(1, 400, coarse);
+  runOn(1, 800, fine, 1e-7);
+  ASSERT_GT(coarse.final.dissipated(), 0.25 * coarse.initial.stored());  // a good part of it
+  EXPECT_LT(std::abs(balanceMiss(coarse)), 2.0 / 40);  // twice dt / t_contact
+  EXPECT_NEAR(balanceMiss(fine) / balanceMiss(coarse), 0.5, 0.15);
+}
+
+}  // namespace
+}  // namespace chipdem
