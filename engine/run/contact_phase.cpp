@@ -61,6 +61,8 @@ auto withFlags(bool a, bool b, bool c, Fn&& fn) {
 // kPartial: some discs sleep: a sleeping end gets nothing and its awake partner books the
 // whole dissipation. kStress: the contacts' terms of the disc stress, and each pair's force
 // kept for discStress. The arrays' base pointers are locals: the stores cannot change them.
+// Both ends' sums go through memory: keeping disc i's in registers over its run of pairs
+// (the list is sorted by i) spilled them, and cost 18 % more instructions.
 template <bool kCracks, bool kPartial, bool kStress, class PairAt, class Owns>
 double Simulation::contactLoop(long lo, long hi, PairAt pair, Owns owns,
                                std::vector<SharedContactTerm>& deferred) {
@@ -100,89 +102,58 @@ double Simulation::contactLoop(long lo, long hi, PairAt pair, Owns owns,
   };
   constexpr FibreFrameStress kNoStress{0, 0};
   double excess = 0;
-  for (long a = lo; a < hi;) {
-    // The run of pairs of disc i (the list is sorted by i): no other pair of the run reaches
-    // i, so its sums stay in registers and go back to memory at the run's end.
-    const std::int32_t i = pi[pair(a)];
-    const bool i_awake = !(kPartial && asleep[i]), i_owned = i_awake && owns(i);
-    double sfx = 0, sfy = 0, stq = 0, sdamp = 0, sfric = 0;
-    FibreFrameStress sst{0, 0};
-    if (i_owned) {
-      sfx = fx[i], sfy = fy[i], stq = torque[i], sdamp = damping[i], sfric = friction[i];
-      if (kStress) sst = {stress_t[i], stress_s[i]};
+  for (long a = lo; a < hi; ++a) {
+    const long k = pair(a);
+    const std::int32_t i = pi[k], j = pj[k];
+    const bool i_awake = !(kPartial && asleep[i]), j_awake = !(kPartial && asleep[j]);
+    // Each end's share of the dissipation: all of it next to a sleeping disc.
+    const double share_i = j_awake ? 0.5 : 1.0, share_j = i_awake ? 0.5 : 1.0;
+    const double dx = x[j] - x[i], dy = y[j] - y[i];
+    const double ri = radius[i], rj = radius[j], reach = ri + rj;
+    const double dist_sq = dx * dx + dy * dy;
+    if (dist_sq >= reach * reach) {
+      if (kStress) pair_fx[k] = pair_fy[k] = 0;
+      // Separation releases the tangential spring.
+      if (spring[k] != 0) {
+        const double work = 0.5 * lawOf(k).tangential_stiffness * spring[k] * spring[k];
+        spring[k] = 0;
+        if (i_awake) add(i, owns(i), 0, 0, 0, 0, share_i * work, kNoStress);
+        if (j_awake) add(j, owns(j), 0, 0, 0, 0, share_j * work, kNoStress);
+      }
+      continue;
     }
-    const auto addToI = [&](double tfx, double tfy, double ttq, double tdamp, double tfric,
-                            FibreFrameStress ts) {
-      if (!i_awake) return;
-      if (!i_owned) {
-        deferred.push_back({i, tfx, tfy, ttq, tdamp, tfric, ts.transverse, ts.shear});
-        return;
-      }
-      sfx += tfx;
-      sfy += tfy;
-      stq += ttq;
-      sdamp += tdamp;
-      sfric += tfric;
-      if (kStress) {
-        sst.transverse += ts.transverse;
-        sst.shear += ts.shear;
-      }
-    };
-    const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], wi = omega[i], ri = radius[i];
-    for (; a < hi; ++a) {
-      const long k = pair(a);
-      if (pi[k] != i) break;
-      const std::int32_t j = pj[k];
-      const bool j_awake = !(kPartial && asleep[j]);
-      // Each end's share of the dissipation: all of it next to a sleeping disc.
-      const double share_i = j_awake ? 0.5 : 1.0, share_j = i_awake ? 0.5 : 1.0;
-      const Vec2 d(x[j] - xi, y[j] - yi);
-      const double rj = radius[j], reach = ri + rj;
-      const double dist_sq = d.squaredNorm();
-      if (dist_sq >= reach * reach) {
-        if (kStress) pair_fx[k] = pair_fy[k] = 0;
-        // Separation releases the tangential spring.
-        if (spring[k] != 0) {
-          const double work = 0.5 * lawOf(k).tangential_stiffness * spring[k] * spring[k];
-          spring[k] = 0;
-          addToI(0, 0, 0, 0, share_i * work, kNoStress);
-          if (j_awake) add(j, owns(j), 0, 0, 0, 0, share_j * work, kNoStress);
-        }
-        continue;
-      }
-      const ContactParams& law = lawOf(k);
-      const double dist = std::sqrt(dist_sq);
-      const double overlap = reach - dist;
-      const Vec2 nrm = d / dist, tan = perp(nrm);
-      // Contact point mid-overlap: lever arms sum to the centre distance, so the pair's
-      // torques conserve angular momentum exactly.
-      const double arm_i = ri - 0.5 * overlap, arm_j = rj - 0.5 * overlap;
-      const Vec2 v_rel = Vec2(vx[j] - vxi, vy[j] - vyi) - (omega[j] * arm_j + wi * arm_i) * tan;
-      const NormalResult fn = LinearDashpotNormal::evaluate(overlap, -v_rel.dot(nrm), dashpot[k], law);
-      const TangentialResult ft =
-          IncrementalCoulombTangential::evaluate(spring[k], {v_rel.dot(tan), fn.force, dt}, law);
-      spring[k] = ft.spring;
-      const Vec2 f = fn.force * nrm + ft.force * tan;  // on j
-      const double damped = fn.damping_power * dt;
-      if (kStress) {
-        pair_fx[k] = f.x();
-        pair_fy[k] = f.y();
-      }
-      // A contact acts mid-overlap, at arm_i along n from i and arm_j against n from j: both
-      // ends give -arm n (x) f_j.
-      addToI(-f.x(), -f.y(), -arm_i * ft.force, share_i * damped, share_i * ft.friction_work,
-             kStress ? fibrePlaneTerm(-arm_i * nrm, f, fibre) : kNoStress);
-      if (j_awake)
-        add(j, owns(j), f.x(), f.y(), -arm_j * ft.force, share_j * damped, share_j * ft.friction_work,
-            kStress ? fibrePlaneTerm(-arm_j * nrm, f, fibre) : kNoStress);
-      // No division: the overlap is checked against the limit, and only a step beyond it
-      // looks for the worst pair (checkInvariants).
-      excess = std::max(excess, overlap - overlap_limit * std::min(ri, rj));
+    const ContactParams& law = lawOf(k);
+    const double dist = std::sqrt(dist_sq), inv_dist = 1 / dist;
+    const double overlap = reach - dist;
+    // Normal n from i to j and tangent t = perp(n), in scalars (one division).
+    const double nx = dx * inv_dist, ny = dy * inv_dist, tx = -ny, ty = nx;
+    // Contact point mid-overlap: lever arms sum to the centre distance, so the pair's torques
+    // conserve angular momentum exactly.
+    const double arm_i = ri - 0.5 * overlap, arm_j = rj - 0.5 * overlap;
+    const double spin = omega[j] * arm_j + omega[i] * arm_i;
+    const double vrx = (vx[j] - vx[i]) - spin * tx, vry = (vy[j] - vy[i]) - spin * ty;
+    const NormalResult fn =
+        LinearDashpotNormal::evaluate(overlap, -(vrx * nx + vry * ny), dashpot[k], law);
+    const TangentialResult ft =
+        IncrementalCoulombTangential::evaluate(spring[k], {vrx * tx + vry * ty, fn.force, dt}, law);
+    spring[k] = ft.spring;
+    const Vec2 f(fn.force * nx + ft.force * tx, fn.force * ny + ft.force * ty);  // on j
+    const double damped = fn.damping_power * dt;
+    if (kStress) {
+      pair_fx[k] = f.x();
+      pair_fy[k] = f.y();
     }
-    if (i_owned) {
-      fx[i] = sfx, fy[i] = sfy, torque[i] = stq, damping[i] = sdamp, friction[i] = sfric;
-      if (kStress) stress_t[i] = sst.transverse, stress_s[i] = sst.shear;
-    }
+    // A contact acts mid-overlap, at arm_i along n from i and arm_j against n from j: both
+    // ends give -arm n (x) f_j.
+    if (i_awake)
+      add(i, owns(i), -f.x(), -f.y(), -arm_i * ft.force, share_i * damped, share_i * ft.friction_work,
+          kStress ? fibrePlaneTerm(Vec2(-arm_i * nx, -arm_i * ny), f, fibre) : kNoStress);
+    if (j_awake)
+      add(j, owns(j), f.x(), f.y(), -arm_j * ft.force, share_j * damped, share_j * ft.friction_work,
+          kStress ? fibrePlaneTerm(Vec2(-arm_j * nx, -arm_j * ny), f, fibre) : kNoStress);
+    // No division: the overlap is checked against the limit, and only a step beyond it looks
+    // for the worst pair (checkInvariants).
+    excess = std::max(excess, overlap - overlap_limit * std::min(ri, rj));
   }
   return excess;
 }

@@ -240,26 +240,54 @@ void Simulation::forcesInRegion(int t, int threads, bool kick) {
   gatherAndKickChunk(t, threads, kick);
 }
 
+namespace {
+
+// The drift's arrays: local pointers, so that the loop over all discs vectorises.
+struct DriftArrays {
+  double *vx, *vy, *omega, *fx, *fy, *torque, *x, *y, *rotation;
+  const double *inv_mass, *inv_inertia, *x_at_build, *y_at_build;
+};
+
+// Disc i's first half kick and drift; its displacement since the list build into
+// max_disp_sq, and 0 into `finite` when its position and rotation are finite (else NaN).
+inline void driftDisc(const DriftArrays& d, long i, double dt, double half, double& max_disp_sq,
+                      double& finite) {
+  d.vx[i] += d.fx[i] * d.inv_mass[i] * half;
+  d.vy[i] += d.fy[i] * d.inv_mass[i] * half;
+  d.omega[i] += d.torque[i] * d.inv_inertia[i] * half;
+  d.fx[i] = d.fy[i] = d.torque[i] = 0;  // this step's sums start here
+  d.x[i] += d.vx[i] * dt;
+  d.y[i] += d.vy[i] * dt;
+  d.rotation[i] += d.omega[i] * dt;
+  const double dx = d.x[i] - d.x_at_build[i], dy = d.y[i] - d.y_at_build[i];
+  const double disp_sq = dx * dx + dy * dy;
+  max_disp_sq = disp_sq > max_disp_sq ? disp_sq : max_disp_sq;
+  finite += (d.x[i] + d.y[i] + d.rotation[i]) * 0;  // inf * 0 and NaN * 0 are NaN
+}
+
+}  // namespace
+
 void Simulation::driftChunk(int t, int threads) {
   ParticleArrays& p = w_.particles;
   const double dt = params_.time_step, half = 0.5 * dt;
   long lo, hi;
   chunkOf(activeParticleCount(), t, threads, lo, hi);
-  double max_disp_sq = 0;
-  long first_bad = std::numeric_limits<long>::max();
-  for (long a = lo; a < hi; ++a) {
-    const long i = activeParticle(a);
-    p.vx[i] += p.fx[i] * p.inv_mass[i] * half;
-    p.vy[i] += p.fy[i] * p.inv_mass[i] * half;
-    p.omega[i] += p.torque[i] * p.inv_inertia[i] * half;
-    p.fx[i] = p.fy[i] = p.torque[i] = 0;  // this step's sums start here
-    p.x[i] += p.vx[i] * dt;
-    p.y[i] += p.vy[i] * dt;
-    p.rotation[i] += p.omega[i] * dt;
-    const double dx = p.x[i] - x_at_build_[i], dy = p.y[i] - y_at_build_[i];
-    max_disp_sq = std::max(max_disp_sq, dx * dx + dy * dy);
-    if (!std::isfinite(p.x[i] + p.y[i] + p.rotation[i])) first_bad = std::min(first_bad, i);
+  const DriftArrays d{p.vx.data(), p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(),
+                      p.torque.data(), p.x.data(), p.y.data(), p.rotation.data(),
+                      p.inv_mass.data(), p.inv_inertia.data(), x_at_build_.data(), y_at_build_.data()};
+  double max_disp_sq = 0, finite = 0;
+  if (active_.all) {
+#pragma omp simd reduction(max : max_disp_sq) reduction(+ : finite)
+    for (long i = lo; i < hi; ++i) driftDisc(d, i, dt, half, max_disp_sq, finite);
+  } else {
+    for (long a = lo; a < hi; ++a) driftDisc(d, active_.particles[a], dt, half, max_disp_sq, finite);
   }
+  long first_bad = std::numeric_limits<long>::max();
+  if (finite != 0)  // rare: the step stops; find the first such disc
+    for (long a = lo; a < hi && first_bad == std::numeric_limits<long>::max(); ++a) {
+      const long i = activeParticle(a);
+      if (!std::isfinite(p.x[i] + p.y[i] + p.rotation[i])) first_bad = i;
+    }
   disp_by_thread_[t] = max_disp_sq;
   bad_by_thread_[t] = first_bad;
   addExternalLoadsToChunk(lo, hi);
