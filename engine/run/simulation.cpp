@@ -692,6 +692,18 @@ void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
   std::size_t next_cand =
       lo < hi ? std::lower_bound(cand.begin(), cand.end(), activeParticle(lo)) - cand.begin() : cand.size();
   addDeferredTerms(lo, hi);
+  if (!kStress && damping <= 0) {
+    // The sums are complete but for the tool's force on its few discs: add it, then kick.
+    for (; next_cand < cand.size() && cand[next_cand] <= activeParticle(hi - 1); ++next_cand) {
+      const std::int32_t q = cand[next_cand];
+      if (!tool.candidate_touching[next_cand] || (partial && p.asleep[q])) continue;
+      p.fx[q] += tool.candidate_fx[next_cand];
+      p.fy[q] += tool.candidate_fy[next_cand];
+      p.torque[q] += tool.candidate_torque[next_cand];
+    }
+    if (kick) kickChunk(lo, hi);
+    return;
+  }
   for (long a = lo; a < hi; ++a) {
     const long q = activeParticle(a);
     // The external load, the bonds' and the contacts' terms are in the sums already.
@@ -738,6 +750,26 @@ void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
       p.vy[q] += fy * p.inv_mass[q] * half;
       p.omega[q] += tq * p.inv_inertia[q] * half;
     }
+  }
+}
+
+// The second half kick of the chunk's discs [lo, hi) (awake positions).
+void Simulation::kickChunk(long lo, long hi) {
+  ParticleArrays& p = w_.particles;
+  const double half = 0.5 * params_.time_step;
+  double *vx = p.vx.data(), *vy = p.vy.data(), *omega = p.omega.data();
+  const double *fx = p.fx.data(), *fy = p.fy.data(), *torque = p.torque.data();
+  const double *inv_mass = p.inv_mass.data(), *inv_inertia = p.inv_inertia.data();
+  const auto kick = [&](long q) {
+    vx[q] += fx[q] * inv_mass[q] * half;
+    vy[q] += fy[q] * inv_mass[q] * half;
+    omega[q] += torque[q] * inv_inertia[q] * half;
+  };
+  if (active_.all) {
+#pragma omp simd
+    for (long q = lo; q < hi; ++q) kick(q);
+  } else {
+    for (long a = lo; a < hi; ++a) kick(active_.particles[a]);
   }
 }
 

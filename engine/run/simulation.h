@@ -110,6 +110,7 @@ class Simulation {
   void gatherAndKickChunk(int t, int threads, bool kick);
   template <bool partial, bool kStress>
   void gatherAndKickLoop(int t, int threads, bool kick);
+  void kickChunk(long lo, long hi);
   void forcesInRegion(int t, int threads, bool kick);
   void finishForces();
   void checkInvariants();
