@@ -23,3 +23,7 @@ endif()
 # Time-step throughput (particle-steps/s) on the default cutting scene, per preset and threads.
 add_executable(chipdem_bench_cut bench_cut.cpp)
 target_link_libraries(chipdem_bench_cut PRIVATE engine benchmark::benchmark OpenMP::OpenMP_CXX)
+
+# The OpenMP team's fork + join and barrier costs (what bounds two threads on a small step).
+add_executable(chipdem_bench_team bench_team.cpp)
+target_link_libraries(chipdem_bench_team PRIVATE benchmark::benchmark OpenMP::OpenMP_CXX)

@@ -8,6 +8,7 @@
 // of the disc waits for the gather. Otherwise the term waits in the thread's list, and the
 // gather adds the lists in thread order after the bonds' waiting terms; so the order is the
 // same as on one thread, where every disc is owned.
+#include <algorithm>
 #include <climits>
 #include <type_traits>
 
@@ -158,10 +159,33 @@ double Simulation::contactLoop(long lo, long hi, PairAt pair, Owns owns,
   return excess;
 }
 
-void Simulation::contactChunk(int t, int threads) {
+// The thread's pairs start where its bonds do: at the first pair (sorted by i) whose disc i
+// is at or after the first disc of the thread's bond chunk. Split by count instead, a thread's
+// pairs would reach the other thread's discs wherever contacts crowd (a free surface, the
+// chip): their terms would wait for the gather, and the discs' cache lines would travel
+// between the cores every step. Any split gives the same sums (ContactOwner).
+long Simulation::contactChunkStart(int t, int threads) const {
   const long n = static_cast<long>(active_.all ? w_.pairs.size() : active_.pairs.size());
-  long lo, hi;
-  chunkOf(n, t, threads, lo, hi);
+  if (t == 0) return 0;
+  if (t >= threads) return n;
+  const long m = static_cast<long>(active_.all ? w_.bonds.size() : active_.bonds.size());
+  long bond_lo, bond_hi;
+  chunkOf(m, t, threads, bond_lo, bond_hi);
+  if (bond_lo >= m) return n;
+  const std::int32_t first_disc = w_.bonds.i[active_.all ? bond_lo : active_.bonds[bond_lo]];
+  const std::int32_t* pi = w_.pairs.i.data();
+  const std::int32_t* awake = active_.pairs.data();
+  long lo = 0, hi = n;  // the first position whose pair's i is >= first_disc
+  while (lo < hi) {
+    const long mid = (lo + hi) / 2;
+    if (pi[active_.all ? mid : awake[mid]] < first_disc) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
+void Simulation::contactChunk(int t, int threads) {
+  const long lo = contactChunkStart(t, threads), hi = std::max(lo, contactChunkStart(t + 1, threads));
   const std::int32_t* awake = active_.pairs.data();
   std::vector<SharedContactTerm>& deferred = shared_contacts_by_thread_[t];
   double& excess = excess_by_thread_[t];

@@ -103,6 +103,7 @@ class Simulation {
   template <class Term>
   void addDeferred(const std::vector<Term>& terms, std::int32_t first, std::int32_t last);
   void computeToolForces();
+  long contactChunkStart(int t, int threads) const;  // the first (awake) pair of thread t
   void contactChunk(int t, int threads);
   struct SharedContactTerm;
   template <bool kCracks, bool kPartial, bool kStress, class PairAt, class Owns>
