@@ -79,6 +79,12 @@ long fillBlock(const World& w, const BondTypeConstants& types, const std::vector
   return a;
 }
 
+// Out of line: the rare branch's push_back would keep the bond loop's add from being inlined.
+template <class Term>
+__attribute__((noinline)) void deferBondTerm(std::vector<Term>& shared, const Term& term) {
+  shared.push_back(term);
+}
+
 BeamBondInput blockInput(const BeamBlock& block, int m) {
   return {Vec2(block.rx[m], block.ry[m]), Vec2(block.vx[m], block.vy[m]), block.theta_i[m],
           block.theta_j[m], block.omega_i[m], block.omega_j[m], Vec2(block.dir_x[m], block.dir_y[m]),
@@ -122,7 +128,7 @@ void Simulation::bondLoop(int t, int threads) {
   const auto addTerms = [&](std::int32_t q, double fx, double fy, double torque, double dissipated,
                             const FibreFrameStress& stress) {
     if (kMayShare && (w_.bond_incidence[w_.bond_offset[q]] >> 1) < first_bond) {
-      shared.push_back({q, fx, fy, torque, dissipated, stress.transverse, stress.shear});
+      deferBondTerm(shared, {q, fx, fy, torque, dissipated, stress.transverse, stress.shear});
       return;
     }
     p.fx[q] += fx;
