@@ -117,7 +117,7 @@ void Simulation::bondLoop(int t, int threads) {
   const long count = partial ? static_cast<long>(active_.bonds.size()) : static_cast<long>(b.size());
   const double dt = params_.time_step;
   long lo, hi;
-  chunkOf(count, t, threads, lo, hi);
+  balancer_.chunkOf(count, t, threads, lo, hi);
   const BondTypeConstants types(b);
   auto& events = broken_by_thread_[t];
   auto& shared = shared_by_thread_[t];

@@ -170,7 +170,7 @@ long Simulation::contactChunkStart(int t, int threads) const {
   if (t >= threads) return n;
   const long m = static_cast<long>(active_.all ? w_.bonds.size() : active_.bonds.size());
   long bond_lo, bond_hi;
-  chunkOf(m, t, threads, bond_lo, bond_hi);
+  balancer_.chunkOf(m, t, threads, bond_lo, bond_hi);
   if (bond_lo >= m) return n;
   const std::int32_t first_disc = w_.bonds.i[active_.all ? bond_lo : active_.bonds[bond_lo]];
   const std::int32_t* pi = w_.pairs.i.data();
@@ -196,7 +196,7 @@ void Simulation::contactChunk(int t, int threads) {
   // This thread's chunk of bonds, as the bond loop takes it.
   const long m = static_cast<long>(active_.all ? w_.bonds.size() : active_.bonds.size());
   long bond_lo, bond_hi;
-  chunkOf(m, t, threads, bond_lo, bond_hi);
+  balancer_.chunkOf(m, t, threads, bond_lo, bond_hi);
   const auto bondAt = [&](long a) -> long { return active_.all ? a : active_.bonds[a]; };
   const ContactOwner owner{w_.pairs.offset.data(), w_.pairs.incidence.data(),
                            w_.bond_offset.data(), w_.bond_incidence.data(),

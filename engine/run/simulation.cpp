@@ -144,6 +144,7 @@ void Simulation::sizeThreadScratch() {
   if (disp_by_thread_.size() < threads) disp_by_thread_.resize(threads);
   if (bad_by_thread_.size() < threads) bad_by_thread_.resize(threads);
   if (excess_by_thread_.size() < threads) excess_by_thread_.resize(threads);
+  if (force_seconds_by_thread_.size() < threads) force_seconds_by_thread_.resize(threads);
 }
 
 // One parallel region per step: the team forks once and meets at two barriers, after the drift
@@ -161,6 +162,7 @@ void Simulation::step() {
   std::fill(excess_by_thread_.begin(), excess_by_thread_.end(), 0.0);
   std::exception_ptr failure;
   long first_bad = -1;
+  int team = 1;
   // What the list-update decision reads besides the drift's maxima, as it was before the step:
   // the update itself changes both, and a thread may still be deciding when another has begun it.
   const double sleeping_disp_sq = sleeping_max_disp_sq_;
@@ -171,6 +173,7 @@ void Simulation::step() {
     // Thread 0 moves the clock and the tool; nobody reads them before the barrier.
     Vec2 tool_before;
     if (t == 0) {
+      team = threads;
       tool_before = w_.tool.position;
       time_ += params_.time_step;
       moveTool();
@@ -201,6 +204,7 @@ void Simulation::step() {
     }
   }
   if (failure) std::rethrow_exception(failure);
+  if (first_bad < 0) balancer_.update(team, force_seconds_by_thread_);
   if (first_bad >= 0) {
     const ParticleArrays& p = w_.particles;
     std::ostringstream s;
@@ -227,9 +231,11 @@ void Simulation::computeForces(bool kick) {
 // its share of the bonds and contacts. No listed pair has an intact bond, so the contacts do
 // not wait for the bonds; the pairs of bonds broken in this step join the list after them.
 void Simulation::forcesInRegion(int t, int threads, bool kick) {
+  const double start = threads > 1 ? omp_get_wtime() : 0.0;
   bondChunk(t, threads);
   contactChunk(t, threads);
   if (t == 0) computeToolForces();
+  if (threads > 1) force_seconds_by_thread_[t] = omp_get_wtime() - start;
 #pragma omp barrier
   bool broke = false;  // the same answer on every thread: the team takes the same branch
   for (int u = 0; u < threads; ++u) broke = broke || !broken_by_thread_[u].empty();

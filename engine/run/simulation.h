@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/run/force_balancer.h"
 #include "engine/run/outflow.h"
 #include "engine/geometry/cell_list.h"
 #include "engine/run/sleep.h"
@@ -189,6 +190,8 @@ class Simulation {
   ActiveSets active_;
   double sleeping_max_disp_sq_ = 0;  // of the sleeping discs since the last list build
   long active_particle_steps_ = 0;
+  ForceBalancer balancer_;  // the team's split of the bonds and pairs (force_balancer.h)
+  std::vector<double> force_seconds_by_thread_;  // each thread's force phase in the last step, s
   bool disc_stress_ = false;  // some bond type fails on the disc stress (engine/run/disc_stress.h)
 };
 
