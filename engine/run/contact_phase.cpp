@@ -159,9 +159,8 @@ double Simulation::contactLoop(long lo, long hi, PairAt pair, Owns owns,
   return excess;
 }
 
-// The thread's pairs start where its bonds do: at the first pair (sorted by i) whose disc i
-// is at or after the first disc of the thread's bond chunk (of its chunk of discs, in a scene
-// without bonds). Split by count instead, a thread's
+// The thread's pairs start where its share of the discs does (Simulation::firstDiscOf): at the
+// first pair (sorted by i) whose disc i is at or after it. Split by count instead, a thread's
 // pairs would reach the other thread's discs wherever contacts crowd (a free surface, the
 // chip): their terms would wait for the gather, and the discs' cache lines would travel
 // between the cores every step. Any split gives the same sums (ContactOwner).
@@ -169,14 +168,7 @@ long Simulation::contactChunkStart(int t, int threads) const {
   const long n = static_cast<long>(active_.all ? w_.pairs.size() : active_.pairs.size());
   if (t == 0) return 0;
   if (t >= threads) return n;
-  // Without bonds (a granular packing) the balancer splits the discs instead.
-  const long m = static_cast<long>(active_.all ? w_.bonds.size() : active_.bonds.size());
-  const long items = m > 0 ? m : activeParticleCount();
-  long item_lo, item_hi;
-  balancer_.chunkOf(items, t, threads, item_lo, item_hi);
-  if (item_lo >= items) return n;
-  const std::int32_t first_disc = m > 0 ? w_.bonds.i[active_.all ? item_lo : active_.bonds[item_lo]]
-                                        : activeParticle(item_lo);
+  const std::int32_t first_disc = firstDiscOf(t, threads);
   const std::int32_t* pi = w_.pairs.i.data();
   const std::int32_t* awake = active_.pairs.data();
   long lo = 0, hi = n;  // the first position whose pair's i is >= first_disc

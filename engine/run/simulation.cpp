@@ -144,7 +144,7 @@ void Simulation::sizeThreadScratch() {
   if (disp_by_thread_.size() < threads) disp_by_thread_.resize(threads);
   if (bad_by_thread_.size() < threads) bad_by_thread_.resize(threads);
   if (excess_by_thread_.size() < threads) excess_by_thread_.resize(threads);
-  if (force_seconds_by_thread_.size() < threads) force_seconds_by_thread_.resize(threads);
+  if (work_seconds_by_thread_.size() < threads) work_seconds_by_thread_.resize(threads);
 }
 
 // One parallel region per step: the team forks once and meets at two barriers, after the drift
@@ -178,7 +178,9 @@ void Simulation::step() {
       time_ += params_.time_step;
       moveTool();
     }
+    const double drift_start = threads > 1 ? omp_get_wtime() : 0.0;
     driftChunk(t, threads);
+    if (threads > 1) work_seconds_by_thread_[t] = omp_get_wtime() - drift_start;
 #pragma omp barrier
     const long bad = firstBadDisc(threads);
     if (bad >= 0) {
@@ -204,7 +206,7 @@ void Simulation::step() {
     }
   }
   if (failure) std::rethrow_exception(failure);
-  if (first_bad < 0) balancer_.update(team, force_seconds_by_thread_);
+  if (first_bad < 0) balancer_.update(team, work_seconds_by_thread_);
   if (first_bad >= 0) {
     const ParticleArrays& p = w_.particles;
     std::ostringstream s;
@@ -235,7 +237,7 @@ void Simulation::forcesInRegion(int t, int threads, bool kick) {
   bondChunk(t, threads);
   contactChunk(t, threads);
   if (t == 0) computeToolForces();
-  if (threads > 1) force_seconds_by_thread_[t] = omp_get_wtime() - start;
+  const double forces_end = threads > 1 ? omp_get_wtime() : 0.0;
 #pragma omp barrier
   bool broke = false;  // the same answer on every thread: the team takes the same branch
   for (int u = 0; u < threads; ++u) broke = broke || !broken_by_thread_[u].empty();
@@ -243,7 +245,10 @@ void Simulation::forcesInRegion(int t, int threads, bool kick) {
 #pragma omp single
     addBrokenBondPairs();  // a pair whose bond broke just now touches in this very step
   }
+  const double gather_start = threads > 1 ? omp_get_wtime() : 0.0;
   gatherAndKickChunk(t, threads, kick);
+  // The thread's work in the step, without its waits at the barriers (the drift's is in already).
+  if (threads > 1) work_seconds_by_thread_[t] += (forces_end - start) + (omp_get_wtime() - gather_start);
 }
 
 namespace {
@@ -273,11 +278,43 @@ inline void driftDisc(const DriftArrays& d, long i, double dt, double half, doub
 
 }  // namespace
 
+// The first disc of thread t's share of the team's work: the first disc of its bond chunk (its
+// chunk of discs, without bonds), never before the previous thread's. The drift and the gather
+// take the discs from there, and the contacts the pairs (contactChunkStart), so a thread works
+// on the discs its bonds reach and their cache lines stay on its core.
+std::int32_t Simulation::firstDiscOf(int t, int threads) const {
+  const long m = static_cast<long>(active_.all ? w_.bonds.size() : active_.bonds.size());
+  const long discs = activeParticleCount();
+  std::int32_t first = 0;
+  for (int u = 1; u <= t; ++u) {
+    const long items = m > 0 ? m : discs;
+    long lo, hi;
+    balancer_.chunkOf(items, u, threads, lo, hi);
+    if (lo >= items) return std::numeric_limits<std::int32_t>::max();  // after every disc
+    first = std::max(first, m > 0 ? w_.bonds.i[active_.all ? lo : active_.bonds[lo]] : activeParticle(lo));
+  }
+  return first;
+}
+
+// [lo, hi) of the awake discs' positions for thread t (see firstDiscOf).
+void Simulation::discChunkOf(int t, int threads, long& lo, long& hi) const {
+  const long n = activeParticleCount();
+  const auto position = [&](int u) -> long {
+    if (u == 0) return 0;
+    if (u >= threads) return n;
+    const std::int32_t first = firstDiscOf(u, threads);
+    if (active_.all) return std::min<long>(first, n);
+    return std::lower_bound(active_.particles.begin(), active_.particles.end(), first) - active_.particles.begin();
+  };
+  lo = position(t);
+  hi = position(t + 1);
+}
+
 void Simulation::driftChunk(int t, int threads) {
   ParticleArrays& p = w_.particles;
   const double dt = params_.time_step, half = 0.5 * dt;
   long lo, hi;
-  chunkOf(activeParticleCount(), t, threads, lo, hi);
+  discChunkOf(t, threads, lo, hi);
   const DriftArrays d{p.vx.data(), p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(),
                       p.torque.data(), p.x.data(), p.y.data(), p.rotation.data(),
                       p.inv_mass.data(), p.inv_inertia.data(), x_at_build_.data(), y_at_build_.data()};
@@ -578,7 +615,7 @@ void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
   const ToolState& tool = w_.tool;
   const double dt = params_.time_step, damping = params_.global_damping, half = 0.5 * dt;
   long lo, hi;
-  chunkOf(activeParticleCount(), t, threads, lo, hi);
+  discChunkOf(t, threads, lo, hi);
   // The tool's candidates are ascending: walk them beside the chunk's discs.
   const std::vector<std::int32_t>& cand = tool.candidates;
   std::size_t next_cand =

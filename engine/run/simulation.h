@@ -104,6 +104,8 @@ class Simulation {
   template <class Term>
   void addDeferred(const std::vector<Term>& terms, std::int32_t first, std::int32_t last);
   void computeToolForces();
+  std::int32_t firstDiscOf(int t, int threads) const;  // of thread t's share of the work
+  void discChunkOf(int t, int threads, long& lo, long& hi) const;  // awake positions
   long contactChunkStart(int t, int threads) const;  // the first (awake) pair of thread t
   void contactChunk(int t, int threads);
   struct SharedContactTerm;
@@ -191,7 +193,7 @@ class Simulation {
   double sleeping_max_disp_sq_ = 0;  // of the sleeping discs since the last list build
   long active_particle_steps_ = 0;
   ForceBalancer balancer_;  // the team's split of the bonds and pairs (force_balancer.h)
-  std::vector<double> force_seconds_by_thread_;  // each thread's force phase in the last step, s
+  std::vector<double> work_seconds_by_thread_;  // each thread's work in the last step (no waits), s
   bool disc_stress_ = false;  // some bond type fails on the disc stress (engine/run/disc_stress.h)
 };
 
