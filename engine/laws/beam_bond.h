@@ -9,7 +9,6 @@
 // Damage D (see bond_softening.h) scales the bending and the tensile axial stiffness by 1 - D;
 // axial compression stays undamaged, so a damaged bond still closes like an intact one.
 #include <cmath>
-#include <limits>
 
 #include "engine/model/bond_arrays.h"
 #include "engine/model/vec2.h"

@@ -60,13 +60,5 @@ inline FailureIndex hashinFailureIndex(const FibreFrameStress& local, double min
   return {t.index(), t.transverse >= t.shear ? FailureMode::Tensile : FailureMode::Shear,
           compressionIndex(min_normal, s)};
 }
-inline FailureIndex hashinFailureIndex(const FibreFrameStress& local, const BeamBondResult& r,
-                                       const StrengthReciprocals& s) {
-  return hashinFailureIndex(local, r.effective_min_normal_stress, s);
-}
-inline FailureIndex hashinFailureIndex(const FibreFrameStress& local, const BeamBondResult& r,
-                                       const BeamSection& s) {
-  return hashinFailureIndex(local, r, StrengthReciprocals(s));
-}
 
 }  // namespace chipdem

@@ -9,7 +9,6 @@
 #include "engine/laws/bond_softening.h"
 #include "engine/laws/hashin_failure.h"
 #include "engine/run/disc_stress.h"
-#include "engine/run/parallel.h"
 #include "engine/run/simulation.h"
 
 namespace chipdem {
@@ -152,22 +151,30 @@ void Simulation::bondLoop(int t, int threads) {
       const int type = b.type[k];
       const BeamSection& section = b.sections[type];
       const bool i_asleep = partial && p.asleep[i], j_asleep = partial && p.asleep[j];
+      const StrengthReciprocals& strengths = types.strengths[type];
+      // From the undamaged bond's stresses, Pa.
+      const auto failureOf = [&](double max_normal, double min_normal, double shear) {
+        return section.failure_rule == FailureRule::BondStress
+                   ? failureIndex(max_normal, min_normal, shear, strengths)
+                   : hashinFailureIndex(bondFibrePlaneStress(p, i, j), min_normal, strengths);
+      };
+      // The force on j, the end torques and the damping power into the awake ends' sums. Next
+      // to a sleeping disc the awake one books the whole of the bond's dissipation, and the
+      // sleeping one's sums stay as they fell asleep.
+      const auto addBond = [&](double fx, double fy, double torque_i, double torque_j, double power,
+                               const FibreFrameStress& stress) {
+        if (!i_asleep) addTerms(i, -fx, -fy, torque_i, (j_asleep ? 1.0 : 0.5) * power * dt, stress);
+        if (!j_asleep) addTerms(j, fx, fy, torque_j, (i_asleep ? 1.0 : 0.5) * power * dt, stress);
+      };
       // The common case first: an undamaged bond within the shortcuts' ranges that stays below
       // its strength (index < 1: neither ruptures nor starts to soften, whatever kappa_f is)
       // takes the block's outputs as they are.
       if (b.peak_failure_index[k] <= 1 && block.general[m] == 0) {
-        const FailureIndex f =
-            section.failure_rule == FailureRule::BondStress
-                ? failureIndex(block.max_normal[m], block.min_normal[m], block.shear[m], types.strengths[type])
-                : hashinFailureIndex(bondFibrePlaneStress(p, i, j), block.min_normal[m], types.strengths[type]);
+        const FailureIndex f = failureOf(block.max_normal[m], block.min_normal[m], block.shear[m]);
         if (f.value < 1 && f.compression < 1) {
           if (f.value > b.peak_failure_index[k]) b.peak_failure_index[k] = f.value;
-          const FibreFrameStress stress{kStress ? block.stress_transverse[m] : 0.0, kStress ? block.stress_shear[m] : 0.0};
-          const double power = block.dissipation_power[m];
-          if (!i_asleep)
-            addTerms(i, -block.fx[m], -block.fy[m], block.torque_i[m], (j_asleep ? 1.0 : 0.5) * power * dt, stress);
-          if (!j_asleep)
-            addTerms(j, block.fx[m], block.fy[m], block.torque_j[m], (i_asleep ? 1.0 : 0.5) * power * dt, stress);
+          addBond(block.fx[m], block.fy[m], block.torque_i[m], block.torque_j[m], block.dissipation_power[m],
+                  {kStress ? block.stress_transverse[m] : 0.0, kStress ? block.stress_shear[m] : 0.0});
           continue;
         }
       }
@@ -178,9 +185,8 @@ void Simulation::bondLoop(int t, int threads) {
       const double kappa_before = b.peak_failure_index[k];
       const double damage_before = softeningDamage(kappa_before, kappa_f);
       const double tau = b.damping_time_by_type[type];
-      // Nearly every bond is undamaged and within the shortcuts' ranges: the block's forces,
-      // without the energies, which only a bond that breaks or starts to soften needs (it
-      // evaluates them below, rarely).
+      // Damaged, beyond the shortcuts' ranges, or at its strength. An undamaged bond in range
+      // keeps the block's forces; the energies are evaluated only if it breaks or softens.
       bool from_block = damage_before == 0 && !block.general[m];
       BeamBondResult r = from_block ? blockResult(block, m)
                                     : evaluateBeamBond(blockInput(block, m), c, tau, damage_before);
@@ -189,9 +195,8 @@ void Simulation::bondLoop(int t, int threads) {
         from_block = false;
         return r;
       };
-      const FailureIndex f = section.failure_rule == FailureRule::BondStress
-                                 ? failureIndex(r, types.strengths[type])
-                                 : hashinFailureIndex(bondFibrePlaneStress(p, i, j), r, types.strengths[type]);
+      const FailureIndex f =
+          failureOf(r.effective_max_normal_stress, r.effective_min_normal_stress, r.effective_shear_stress);
       const FailureMode rupture = ruptureMode(f, kappa_f);
       if (rupture != FailureMode::Intact) {
         b.broken[k] = 1;
@@ -217,14 +222,7 @@ void Simulation::bondLoop(int t, int threads) {
         stress = from_block ? FibreFrameStress{block.stress_transverse[m], block.stress_shear[m]}
                             : fibrePlaneTerm(-0.5 * Vec2(block.rx[m], block.ry[m]), r.force_on_j,
                                              w_.fibre_direction);
-      // Next to a sleeping disc the awake one books the whole of the bond's dissipation, and
-      // the sleeping one's sums stay as they fell asleep.
-      if (!i_asleep)
-        addTerms(i, -r.force_on_j.x(), -r.force_on_j.y(), r.torque_i,
-                 (j_asleep ? 1.0 : 0.5) * r.dissipation_power * dt, stress);
-      if (!j_asleep)
-        addTerms(j, r.force_on_j.x(), r.force_on_j.y(), r.torque_j,
-                 (i_asleep ? 1.0 : 0.5) * r.dissipation_power * dt, stress);
+      addBond(r.force_on_j.x(), r.force_on_j.y(), r.torque_i, r.torque_j, r.dissipation_power, stress);
     }
   }
 }

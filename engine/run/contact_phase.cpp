@@ -12,7 +12,6 @@
 #include <climits>
 #include <type_traits>
 
-#include "engine/run/parallel.h"
 #include "engine/run/disc_stress.h"
 #include "engine/run/simulation.h"
 

@@ -16,7 +16,6 @@ class ForceBalancer {
   void chunkOf(long n, int t, int threads, long& lo, long& hi) const;
   // After a step of `threads` threads, each thread's share of it cost seconds[t].
   void update(int threads, const std::vector<double>& seconds);
-  const std::vector<double>& bounds() const { return bounds_; }  // fractions, for tests
 
  private:
   int threads_ = 0;              // team size the bounds are for

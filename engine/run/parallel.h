@@ -18,13 +18,6 @@ inline constexpr long kParallelMinItems = 2048;
 // cantilever took > 600 s for 60,000 steps in CI).
 inline constexpr long kParallelMinParticles = 1000;
 
-// [lo, hi) of n for thread t of a team of `threads`: contiguous chunks in thread order, so
-// whatever is gathered per chunk in thread order comes out in index order.
-inline void chunkOf(long n, int t, int threads, long& lo, long& hi) {
-  lo = n * t / threads;
-  hi = n * (t + 1) / threads;
-}
-
 template <class Fn>
 void forEachChunk(long n, Fn&& fn) {
 #pragma omp parallel if (n >= kParallelMinItems)

@@ -100,6 +100,27 @@ TEST(Sleep, FewerThreadsThanTheLastStepGiveTheSameResult) {
   EXPECT_EQ(a.world.particles.omega, b.world.particles.omega);
 }
 
+// The team's split of the bonds, discs and pairs follows the threads' measured times
+// (engine/run/force_balancer.h), so on three threads of a two-core machine it moves from step
+// to step; any split must give one thread's sums.
+TEST(Sleep, ThreeThreadsWithAMovingSplitGiveTheOneThreadResult) {
+  Bar a = makeBar(false, 0.12e-3), b = makeBar(false, 0.12e-3);
+  ASSERT_GE(a.world.particles.size(), static_cast<std::size_t>(kParallelMinParticles));
+  loadLeftEnd(a.world, 1e-3);
+  loadLeftEnd(b.world, 1e-3);
+  omp_set_num_threads(1);
+  Simulation one(a.world, a.params);
+  for (int s = 0; s < 60; ++s) one.step();
+  omp_set_num_threads(3);
+  Simulation three(b.world, b.params);
+  for (int s = 0; s < 60; ++s) three.step();
+  omp_set_num_threads(1);
+  EXPECT_EQ(a.world.particles.x, b.world.particles.x);
+  EXPECT_EQ(a.world.particles.vx, b.world.particles.vx);
+  EXPECT_EQ(a.world.particles.omega, b.world.particles.omega);
+  EXPECT_EQ(a.world.particles.damping_dissipated, b.world.particles.damping_dissipated);
+}
+
 TEST(Sleep, ImpactWaveWakesDiscsBeforeItArrivesAndMovesThemAsWithoutSleep) {
   Bar off = makeBar(false), on = makeBar(true);
   // 1 mN per end disc: about 20 MPa of compression, a particle velocity near 1 m/s, 100 x
