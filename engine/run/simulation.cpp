@@ -159,6 +159,7 @@ void Simulation::step() {
   active_particle_steps_ += activeParticleCount();
   sizeThreadScratch();
   clearThreadLists();
+  sizeToolTerms();  // a restored state brings its own candidates
   std::fill(excess_by_thread_.begin(), excess_by_thread_.end(), 0.0);
   std::exception_ptr failure;
   long first_bad = -1;
@@ -222,6 +223,7 @@ void Simulation::step() {
 void Simulation::computeForces(bool kick) {
   sizeThreadScratch();
   clearThreadLists();
+  sizeToolTerms();
   std::fill(excess_by_thread_.begin(), excess_by_thread_.end(), 0.0);
   resetForceSums();
 #pragma omp parallel if (activeParticleCount() >= kParallelMinParticles)
@@ -229,14 +231,14 @@ void Simulation::computeForces(bool kick) {
   finishForces();
 }
 
-// Called by every thread of the team. The tool (sequential, few discs) runs on thread 0 beside
-// its share of the bonds and contacts. No listed pair has an intact bond, so the contacts do
+// Called by every thread of the team: its share of the bonds, the contacts and the tool's
+// candidates (each on the thread whose discs they touch). No listed pair has an intact bond, so the contacts do
 // not wait for the bonds; the pairs of bonds broken in this step join the list after them.
 void Simulation::forcesInRegion(int t, int threads, bool kick) {
   const double start = threads > 1 ? omp_get_wtime() : 0.0;
   bondChunk(t, threads);
   contactChunk(t, threads);
-  if (t == 0) computeToolForces();
+  toolChunk(t, threads);
   const double forces_end = threads > 1 ? omp_get_wtime() : 0.0;
 #pragma omp barrier
   bool broke = false;  // the same answer on every thread: the team takes the same branch
@@ -521,6 +523,7 @@ void Simulation::rebuildToolCandidates() {
       tool.candidates.push_back(static_cast<std::int32_t>(i));
   }
   // Particles leaving the list lose their tool history only once out of contact (see tool phase).
+  sizeToolTerms();
 }
 
 void Simulation::resetForceSums() {
@@ -580,6 +583,7 @@ void Simulation::addDeferred(const std::vector<Term>& terms, std::int32_t first,
 // Sequential, after the force phases: broken bonds in bond order (released elastic energy goes
 // to fracture, counts per particle), and the largest overlap of the step.
 void Simulation::finishForces() {
+  sumToolTerms();
   BondArrays& b = w_.bonds;
   const double now = time_;
   last_broken_.clear();
@@ -711,58 +715,6 @@ void Simulation::addExternalWork() {
       external_work_ += dt * (l.fx * p.vx[l.disc] + l.fy * p.vy[l.disc] + l.torque * p.omega[l.disc]);
 }
 
-void Simulation::computeToolForces() {
-  ToolState& tool = w_.tool;
-  tool.force_on_tool = Vec2::Zero();
-  tool_overlap_excess_ = 0;
-  if (!tool.shape) return;
-  const ParticleArrays& p = w_.particles;
-  const double dt = params_.time_step;
-  const ContactParams& law = tool.contact;
-  double excess = 0;
-  const std::size_t nc = tool.candidates.size();
-  tool.candidate_fx.resize(nc);
-  tool.candidate_fy.resize(nc);
-  tool.candidate_torque.resize(nc);
-  tool.candidate_touching.assign(nc, 0);
-  if (disc_stress_) {
-    tool.candidate_lever_x.resize(nc);
-    tool.candidate_lever_y.resize(nc);
-  }
-  for (std::size_t ci = 0; ci < nc; ++ci) {
-    const std::int32_t i = tool.candidates[ci];
-    const Vec2 local = Vec2(p.x[i], p.y[i]) - tool.position;
-    const ToolProximity prox = tool.shape->proximity(local);
-    const double overlap = p.radius[i] - prox.distance;
-    if (overlap <= 0) {
-      tool_friction_dissipated_ += 0.5 * law.tangential_stiffness * tool.spring[i] * tool.spring[i];
-      tool.spring[i] = 0;
-      continue;
-    }
-    excess = std::max(excess, overlap - params_.max_overlap_fraction * p.radius[i]);
-    const Vec2 nrm = prox.normal, tan = perp(nrm);
-    const double arm = p.radius[i] - overlap;  // contact point on the tool's surface
-    const Vec2 v_rel = Vec2(p.vx[i], p.vy[i]) - p.omega[i] * arm * tan - tool.velocity;
-    const NormalResult fn = Normal::evaluate({overlap, -v_rel.dot(nrm), p.mass[i]}, law);
-    const TangentialResult ft = Tangential::evaluate(tool.spring[i], {v_rel.dot(tan), fn.force, dt}, law);
-    tool.spring[i] = ft.spring;
-    const Vec2 f = fn.force * nrm + ft.force * tan;
-    tool.candidate_touching[ci] = 1;  // added to the disc's force by the gather
-    tool.candidate_fx[ci] = f.x();
-    tool.candidate_fy[ci] = f.y();
-    tool.candidate_torque[ci] = -arm * ft.force;
-    if (disc_stress_) {
-      tool.candidate_lever_x[ci] = -arm * nrm.x();
-      tool.candidate_lever_y[ci] = -arm * nrm.y();
-    }
-    tool.force_on_tool -= f;
-    tool_work_ += f.dot(tool.velocity) * dt;
-    tool_damping_dissipated_ += fn.damping_power * dt;
-    tool_friction_dissipated_ += ft.friction_work;
-    if (prox.on_contour) tool.contour.add(prox.contour_s, fn.force, ft.force, ft.friction_work, dt);
-  }
-  tool_overlap_excess_ = excess;
-}
 
 void Simulation::checkInvariants() {
   if (overlap_excess_ <= 0) return;

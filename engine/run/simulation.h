@@ -103,7 +103,10 @@ class Simulation {
   void addDeferredTerms(long lo, long hi);  // into the gather chunk's discs
   template <class Term>
   void addDeferred(const std::vector<Term>& terms, std::int32_t first, std::int32_t last);
-  void computeToolForces();
+  void sizeToolTerms();
+  void toolChunk(int t, int threads);
+  void toolContact(std::size_t ci);
+  void sumToolTerms();
   std::int32_t firstDiscOf(int t, int threads) const;  // of thread t's share of the work
   void discChunkOf(int t, int threads, long& lo, long& hi) const;  // awake positions
   long contactChunkStart(int t, int threads) const;  // the first (awake) pair of thread t
@@ -180,6 +183,13 @@ class Simulation {
   std::vector<double> disp_by_thread_, excess_by_thread_;
   std::vector<long> bad_by_thread_;
   double tool_overlap_excess_ = 0;  // m
+  // Per tool candidate, this step: its terms of the tool's sums (engine/run/tool_phase.cpp).
+  struct ToolTerms {
+    std::vector<double> work, damping, friction;  // J
+    std::vector<double> excess;                   // overlap beyond the limit, m
+    std::vector<double> contour_s;                // m along the contour; NaN: off it
+    std::vector<double> normal_force, tangential_force;  // N
+  } tool_terms_;
   std::vector<std::int32_t> index_fill_;  // scratch of rebuildGatherIndex
   std::vector<CandidatePair> added_;      // scratch of addBrokenBondPairs
   double overlap_excess_ = 0;  // of the last step, m

@@ -82,6 +82,9 @@ TEST(FullCut, OneAndTwoThreadsGiveBitIdenticalResults) {
   ASSERT_EQ(ra.frameCount(), rb.frameCount());
   EXPECT_EQ(ra.readFrame(ra.frameCount() - 1).position_m, rb.readFrame(rb.frameCount() - 1).position_m);
   EXPECT_EQ(ra.readForces().F_c_N_per_mm, rb.readForces().F_c_N_per_mm);
+  EXPECT_EQ(ra.readForces().F_t_N_per_mm, rb.readForces().F_t_N_per_mm);
+  // The tool's work and dissipation, summed from each thread's candidates.
+  EXPECT_EQ(a.summary.energy_balance_error, b.summary.energy_balance_error);
 }
 
 }  // namespace

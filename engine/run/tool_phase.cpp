@@ -1,0 +1,113 @@
+// The tool phase of the step: the contact of each of the tool's candidate discs with the tool.
+// Each thread takes the candidates among its own discs (Simulation::firstDiscOf), so the
+// discs near the tool keep their cache lines on the core that moves them; thread 0 doing them
+// all cost the thread holding the chip 2-4x more per disc in its drift and gather, its lines
+// fetched back from thread 0's core each step. Each candidate's terms are kept, and the
+// tool's sums (force, work, dissipation, contour) are added after the team in candidate
+// order: the same sums for any thread count.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "engine/laws/contact_laws.h"
+#include "engine/run/simulation.h"
+
+namespace chipdem {
+
+// The candidates' outputs for this list (the gather reads the forces, sumToolTerms the rest).
+void Simulation::sizeToolTerms() {
+  ToolState& tool = w_.tool;
+  const std::size_t nc = tool.candidates.size();
+  for (auto* v : {&tool.candidate_fx, &tool.candidate_fy, &tool.candidate_torque, &tool_terms_.work,
+                  &tool_terms_.damping, &tool_terms_.friction, &tool_terms_.contour_s,
+                  &tool_terms_.normal_force, &tool_terms_.tangential_force})
+    v->resize(nc);
+  tool.candidate_touching.resize(nc);
+  tool_terms_.excess.resize(nc);
+  if (disc_stress_) {
+    tool.candidate_lever_x.resize(nc);
+    tool.candidate_lever_y.resize(nc);
+  }
+}
+
+// Thread t's candidates: those whose disc lies in [firstDiscOf(t), firstDiscOf(t + 1)).
+void Simulation::toolChunk(int t, int threads) {
+  const ToolState& tool = w_.tool;
+  if (!tool.shape || tool.candidates.empty()) return;
+  const auto& cand = tool.candidates;
+  const auto from = [&](int u) -> std::size_t {
+    if (u == 0) return 0;
+    if (u >= threads) return cand.size();
+    return std::lower_bound(cand.begin(), cand.end(), firstDiscOf(u, threads)) - cand.begin();
+  };
+  const std::size_t lo = from(t), hi = std::max(lo, from(t + 1));
+  for (std::size_t ci = lo; ci < hi; ++ci) toolContact(ci);
+}
+
+// Candidate ci's contact with the tool: its force, torque and lever for the gather, and its
+// terms of the tool's sums.
+void Simulation::toolContact(std::size_t ci) {
+  ToolState& tool = w_.tool;
+  const ParticleArrays& p = w_.particles;
+  const ContactParams& law = tool.contact;
+  const double dt = params_.time_step;
+  const std::int32_t i = tool.candidates[ci];
+  const Vec2 local = Vec2(p.x[i], p.y[i]) - tool.position;
+  const ToolProximity prox = tool.shape->proximity(local);
+  const double overlap = p.radius[i] - prox.distance;
+  ToolTerms& terms = tool_terms_;
+  if (overlap <= 0) {
+    tool.candidate_touching[ci] = 0;
+    // The spring's stored energy is lost to friction when the contact opens.
+    terms.friction[ci] = 0.5 * law.tangential_stiffness * tool.spring[i] * tool.spring[i];
+    tool.spring[i] = 0;
+    return;
+  }
+  terms.excess[ci] = overlap - params_.max_overlap_fraction * p.radius[i];
+  const Vec2 nrm = prox.normal, tan = perp(nrm);
+  const double arm = p.radius[i] - overlap;  // contact point on the tool's surface
+  const Vec2 v_rel = Vec2(p.vx[i], p.vy[i]) - p.omega[i] * arm * tan - tool.velocity;
+  const NormalResult fn = LinearDashpotNormal::evaluate({overlap, -v_rel.dot(nrm), p.mass[i]}, law);
+  const TangentialResult ft = IncrementalCoulombTangential::evaluate(tool.spring[i], {v_rel.dot(tan), fn.force, dt}, law);
+  tool.spring[i] = ft.spring;
+  const Vec2 f = fn.force * nrm + ft.force * tan;
+  tool.candidate_touching[ci] = 1;  // added to the disc's force by the gather
+  tool.candidate_fx[ci] = f.x();
+  tool.candidate_fy[ci] = f.y();
+  tool.candidate_torque[ci] = -arm * ft.force;
+  if (disc_stress_) {
+    tool.candidate_lever_x[ci] = -arm * nrm.x();
+    tool.candidate_lever_y[ci] = -arm * nrm.y();
+  }
+  terms.work[ci] = f.dot(tool.velocity) * dt;
+  terms.damping[ci] = fn.damping_power * dt;
+  terms.friction[ci] = ft.friction_work;
+  terms.contour_s[ci] = prox.on_contour ? prox.contour_s : std::numeric_limits<double>::quiet_NaN();
+  terms.normal_force[ci] = fn.force;
+  terms.tangential_force[ci] = ft.force;
+}
+
+// After the team: the tool's force, work, dissipation and contour, in candidate order.
+void Simulation::sumToolTerms() {
+  ToolState& tool = w_.tool;
+  tool.force_on_tool = Vec2::Zero();
+  tool_overlap_excess_ = 0;
+  if (!tool.shape) return;
+  const ToolTerms& terms = tool_terms_;
+  const double dt = params_.time_step;
+  double excess = 0;
+  for (std::size_t ci = 0; ci < tool.candidates.size(); ++ci) {
+    tool_friction_dissipated_ += terms.friction[ci];
+    if (!tool.candidate_touching[ci]) continue;
+    excess = std::max(excess, terms.excess[ci]);
+    tool.force_on_tool -= Vec2(tool.candidate_fx[ci], tool.candidate_fy[ci]);
+    tool_work_ += terms.work[ci];
+    tool_damping_dissipated_ += terms.damping[ci];
+    if (!std::isnan(terms.contour_s[ci]))
+      tool.contour.add(terms.contour_s[ci], terms.normal_force[ci], terms.tangential_force[ci],
+                       terms.friction[ci], dt);
+  }
+  tool_overlap_excess_ = excess;
+}
+
+}  // namespace chipdem
