@@ -26,4 +26,4 @@ target_link_libraries(chipdem_bench_cut PRIVATE engine benchmark::benchmark Open
 
 # The OpenMP team's fork + join and barrier costs (what bounds two threads on a small step).
 add_executable(chipdem_bench_team bench_team.cpp)
-target_link_libraries(chipdem_bench_team PRIVATE benchmark::benchmark OpenMP::OpenMP_CXX)
+target_link_libraries(chipdem_bench_team PRIVATE engine benchmark::benchmark OpenMP::OpenMP_CXX)

@@ -1,9 +1,12 @@
 // What the OpenMP team's synchronisation costs on this machine: the step meets its team at a
 // fork, two barriers and a join (engine/run/simulation.cpp), so these bound how far two
 // threads can speed up a step of a small scene. BM_ForkJoin's time is one fork + join;
-// BM_Barrier1000's is a thousand barriers in one region (so its us are ns per barrier).
+// BM_Barrier1000's is a thousand barriers in one region (so its us are ns per barrier), and
+// BM_TeamBarrier1000's the same with the step's own barrier.
 #include <benchmark/benchmark.h>
 #include <omp.h>
+
+#include "engine/run/team_barrier.h"
 
 namespace {
 
@@ -28,8 +31,20 @@ void BM_Barrier1000(benchmark::State& state) {
   }
 }
 
+// The step's own barrier (engine/run/team_barrier.h), a thousand in one region.
+void BM_TeamBarrier1000(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  constexpr int kBarriers = 1000;
+  chipdem::TeamBarrier barrier;
+  for (auto _ : state) {
+#pragma omp parallel num_threads(threads)
+    for (int k = 0; k < kBarriers; ++k) barrier.wait(threads);
+  }
+}
+
 }  // namespace
 
 BENCHMARK(BM_ForkJoin)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Barrier1000)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TeamBarrier1000)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

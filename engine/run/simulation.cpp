@@ -182,7 +182,7 @@ void Simulation::step() {
     const double drift_start = threads > 1 ? omp_get_wtime() : 0.0;
     driftChunk(t, threads);
     if (threads > 1) work_seconds_by_thread_[t] = omp_get_wtime() - drift_start;
-#pragma omp barrier
+    team_barrier_.wait(threads);
     const long bad = firstBadDisc(threads);
     if (bad >= 0) {
       if (t == 0) {
@@ -193,14 +193,14 @@ void Simulation::step() {
       const double disp_sq = maxDisplacementSq(threads, sleeping_disp_sq);
       const ListUpdate update = listUpdateNeeded(disp_sq, tool_at_candidates);
       if (update.pairs || update.tool) {
-#pragma omp single
-        {
+        if (t == 0) {
           try {
             updateNeighbourLists(update);
           } catch (...) {
             failure = std::current_exception();
           }
-        }  // implicit barrier: every thread sees the new lists and failure
+        }
+        team_barrier_.wait(threads);  // every thread sees the new lists and failure
       }
       if (t == 0) addExternalWork();  // reads velocities, which the gather changes after a barrier
       if (!failure) forcesInRegion(t, threads, true);
@@ -240,12 +240,12 @@ void Simulation::forcesInRegion(int t, int threads, bool kick) {
   contactChunk(t, threads);
   toolChunk(t, threads);
   const double forces_end = threads > 1 ? omp_get_wtime() : 0.0;
-#pragma omp barrier
+  team_barrier_.wait(threads);
   bool broke = false;  // the same answer on every thread: the team takes the same branch
   for (int u = 0; u < threads; ++u) broke = broke || !broken_by_thread_[u].empty();
   if (broke) {
-#pragma omp single
-    addBrokenBondPairs();  // a pair whose bond broke just now touches in this very step
+    if (t == 0) addBrokenBondPairs();  // a pair whose bond broke just now touches in this very step
+    team_barrier_.wait(threads);
   }
   const double gather_start = threads > 1 ? omp_get_wtime() : 0.0;
   gatherAndKickChunk(t, threads, kick);

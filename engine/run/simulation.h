@@ -8,6 +8,7 @@
 #include "engine/run/outflow.h"
 #include "engine/geometry/cell_list.h"
 #include "engine/run/sleep.h"
+#include "engine/run/team_barrier.h"
 #include "engine/run/world.h"
 
 namespace chipdem {
@@ -202,6 +203,7 @@ class Simulation {
   ActiveSets active_;
   double sleeping_max_disp_sq_ = 0;  // of the sleeping discs since the last list build
   long active_particle_steps_ = 0;
+  TeamBarrier team_barrier_;  // the step's barriers (team_barrier.h)
   ForceBalancer balancer_;  // the team's split of the bonds and pairs (force_balancer.h)
   std::vector<double> work_seconds_by_thread_;  // each thread's work in the last step (no waits), s
   bool disc_stress_ = false;  // some bond type fails on the disc stress (engine/run/disc_stress.h)
