@@ -70,7 +70,7 @@ void BM_CutStep(benchmark::State& state, const std::string& preset) {
 
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
-    for (long i = 0; i < kStepsPerBatch; ++i) c.sim->step();
+    c.sim->advance(kStepsPerBatch, [] { return true; });  // one team, as chipdem run has it
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

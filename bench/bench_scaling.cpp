@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
   Simulation sim(setup.world, setup.params);
   for (int k = 0; k < 50; ++k) sim.step();  // settle the first contact and list builds
   const auto t0 = std::chrono::steady_clock::now();
-  for (long k = 0; k < steps; ++k) sim.step();
+  sim.advance(steps, [] { return true; });  // one team, as chipdem run has it
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double n = static_cast<double>(setup.world.particles.size());
   std::printf("particles %.0f bonds %zu threads %d steps %ld: %.1f ns/particle-step, %.2f M particle-steps/s, "

@@ -310,7 +310,7 @@ int runChipdem(const Problem& pb, const std::string& dir, long steps, int thread
   omp_set_num_threads(threads);
   chipdem::Simulation sim(w, chipdem::SimulationParams{pb.time_step, 0.0, pb.skin, 0.5});
   const auto t0 = std::chrono::steady_clock::now();
-  for (long s = 0; s < steps; ++s) sim.step();
+  sim.advance(steps, [] { return true; });  // one team for the run
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   std::vector<Disc> out = discs;

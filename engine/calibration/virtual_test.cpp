@@ -154,11 +154,13 @@ StressStrainCurve runVirtualTest(const SceneSpec& scene, VirtualTestKind kind,
   long broken = 0;
   double peak = -1e300;
   std::size_t peak_index = 0;
-  for (long k = 1; k <= steps; ++k) {
-    sim.step();
+  long k = 0;
+  // After each step (on one thread of the team): false stops the test.
+  sim.advance(steps, [&] {
+    ++k;
     for (const auto& event : sim.lastBroken()) ++c.broken_by_type[w.bonds.type[event.bond]];
     broken += static_cast<long>(sim.lastBroken().size());
-    if (k % every != 0 && k != steps) continue;
+    if (k % every != 0 && k != steps) return true;
     const double reaction = 0.5 * (gripReaction(w, s.fixed_grip) - gripReaction(w, s.moving_grip));
     c.strain.push_back(speed * sim.time() / s.gauge);
     c.stress_MPa.push_back(reaction / s.section * 1e-6);
@@ -169,9 +171,10 @@ StressStrainCurve runVirtualTest(const SceneSpec& scene, VirtualTestKind kind,
       peak_index = c.stress_MPa.size() - 1;
     } else if (c.stress_MPa.back() < (1 - o.drop_fraction) * peak) {
       c.failed = true;
-      break;
+      return false;
     }
-  }
+    return true;
+  });
   if (c.stress_MPa.empty()) return c;
   c.strength_MPa = c.stress_MPa[peak_index];
   c.strain_at_peak = c.strain[peak_index];

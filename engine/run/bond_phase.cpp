@@ -118,9 +118,9 @@ void Simulation::bondLoop(int t, int threads) {
   long lo, hi;
   balancer_.chunkOf(count, t, threads, lo, hi);
   const BondTypeConstants types(b);
-  auto& events = broken_by_thread_[t];
-  auto& shared = shared_by_thread_[t];
-  auto& softened = softened_by_thread_[t];
+  auto& events = thread_[t].broken;
+  auto& shared = thread_[t].shared_bonds;
+  auto& softened = thread_[t].softened;
   // A disc's incidences are in bond order: it is shared when its first bond lies before this
   // chunk's first one (an earlier thread may add to its sums).
   const long first_bond = lo < hi ? (partial ? active_.bonds[lo] : lo) : 0;

@@ -182,8 +182,8 @@ long Simulation::contactChunkStart(int t, int threads) const {
 void Simulation::contactChunk(int t, int threads) {
   const long lo = contactChunkStart(t, threads), hi = std::max(lo, contactChunkStart(t + 1, threads));
   const std::int32_t* awake = active_.pairs.data();
-  std::vector<SharedContactTerm>& deferred = shared_contacts_by_thread_[t];
-  double& excess = excess_by_thread_[t];
+  std::vector<SharedContactTerm>& deferred = thread_[t].shared_contacts;
+  double& excess = thread_[t].excess;
   if (lo >= hi) {
     excess = 0;
     return;

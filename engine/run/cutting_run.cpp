@@ -244,19 +244,14 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
 
   if (!opt.resume) frame();
   try {
-    for (long k = sim.steps(); k < setup.total_steps; ++k) {
-      const bool stop =
-          (opt.stop_requested && opt.stop_requested->load(std::memory_order_relaxed)) ||
-          (opt.stop_after_steps > 0 && sim.steps() >= opt.stop_after_steps);
-      if (stop) {
-        checkpoint();
-        sum.status = RunStatus::Interrupted;
-        sum.message = "interrupted at step " + std::to_string(sim.steps()) +
-                      "; continue with chipdem run --resume " + opt.out_dir;
-        break;
-      }
-      if (tune_threads && tuner.threads() != team) omp_set_num_threads(team = tuner.threads());
-      sim.step();
+    const auto stopWanted = [&] {
+      return (opt.stop_requested && opt.stop_requested->load(std::memory_order_relaxed)) ||
+             (opt.stop_after_steps > 0 && sim.steps() >= opt.stop_after_steps);
+    };
+    // After each step, on one thread of the step's team (Simulation::advance); false ends the
+    // team's steps: a stop, or the tuner's new team size.
+    const auto afterStep = [&] {
+      const long k = sim.steps() - 1;  // the step just done
       if (tune_threads) tuner.stepDone(wallSince(wall_start));
       acc.add(w.tool.force_on_tool);
       if (sim.steps() % sample_steps == 0) sample(true);
@@ -274,6 +269,18 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
           << " N/mm";
         progress.update(double(k) / setup.total_steps, s.str());
       }
+      return !stopWanted() && !(tune_threads && tuner.threads() != team);
+    };
+    while (sim.steps() < setup.total_steps) {
+      if (stopWanted()) {
+        checkpoint();
+        sum.status = RunStatus::Interrupted;
+        sum.message = "interrupted at step " + std::to_string(sim.steps()) +
+                      "; continue with chipdem run --resume " + opt.out_dir;
+        break;
+      }
+      if (tune_threads && tuner.threads() != team) omp_set_num_threads(team = tuner.threads());
+      sim.advance(setup.total_steps - sim.steps(), afterStep);
     }
     if (sum.status == RunStatus::Completed) sim.applyOutflowBoundary();  // those crossed since the last list build
     if (sum.status == RunStatus::Completed && sim.steps() % frame_steps != 0) frame();

@@ -128,31 +128,80 @@ void Simulation::restoreState(const SimulationState& s) {
 // Every thread's lists, not only the coming team's: a step with fewer threads than the last
 // (a team only from kParallelMinParticles awake discs) must not read the last step's entries.
 void Simulation::clearThreadLists() {
-  for (auto& events : broken_by_thread_) events.clear();
-  for (auto& shared : shared_by_thread_) shared.clear();
-  for (auto& shared : shared_contacts_by_thread_) shared.clear();
+  for (ThreadScratch& s : thread_) {
+    s.broken.clear();
+    s.softened.clear();
+    s.shared_bonds.clear();
+    s.shared_contacts.clear();
+    s.excess = 0;
+  }
   joined_terms_.clear();
-  for (auto& softened : softened_by_thread_) softened.clear();
 }
 
 void Simulation::sizeThreadScratch() {
   const std::size_t threads = static_cast<std::size_t>(omp_get_max_threads());
-  if (broken_by_thread_.size() < threads) broken_by_thread_.resize(threads);
-  if (shared_by_thread_.size() < threads) shared_by_thread_.resize(threads);
-  if (shared_contacts_by_thread_.size() < threads) shared_contacts_by_thread_.resize(threads);
-  if (softened_by_thread_.size() < threads) softened_by_thread_.resize(threads);
-  if (disp_by_thread_.size() < threads) disp_by_thread_.resize(threads);
-  if (bad_by_thread_.size() < threads) bad_by_thread_.resize(threads);
-  if (excess_by_thread_.size() < threads) excess_by_thread_.resize(threads);
-  if (work_seconds_by_thread_.size() < threads) work_seconds_by_thread_.resize(threads);
+  if (thread_.size() < threads) thread_.resize(threads);
 }
 
-// One parallel region per step: the team forks once and meets at two barriers, after the drift
-// and after the forces (bonds, contacts, tool), plus one after a list update and one after a
-// step that broke bonds. Every thread reads the same shared values at the same point to decide
+// One parallel region per step (advance: one for many): the team meets at two barriers, after
+// the drift and after the forces (bonds, contacts, tool), plus one after a list update and one
+// after a step that broke bonds. Every thread reads the same shared values at the same point to decide
 // whether there is a list update (or a broken bond, or a non-finite disc), so the whole team
 // takes the same branch. Small systems run without a team (kParallelMinParticles).
 void Simulation::step() {
+  StepShared shared;
+  beginStep(shared);
+#pragma omp parallel if (activeParticleCount() >= kParallelMinParticles)
+  stepInTeam(omp_get_thread_num(), omp_get_num_threads(), shared);
+  endStep(shared);
+}
+
+// One team for all the steps: no fork and join per step (3.2 us on two threads here,
+// bench_team). Thread 0 runs the serial parts between the steps and after_step while the
+// others wait at the barrier; all read `stop` after it, so the whole team leaves together.
+void Simulation::advance(long steps, const std::function<bool()>& after_step) {
+  if (steps <= 0) return;
+  if (omp_get_max_threads() < 2 || activeParticleCount() < kParallelMinParticles) {
+    for (long k = 0; k < steps; ++k) {
+      step();
+      if (!after_step()) return;
+    }
+    return;
+  }
+  sizeThreadScratch();
+  StepShared shared;
+  std::exception_ptr failure;
+  bool stop = false;
+#pragma omp parallel
+  {
+    const int t = omp_get_thread_num(), threads = omp_get_num_threads();
+    const auto onThreadZero = [&](auto&& fn) {
+      if (t != 0) return;
+      try {
+        fn();
+      } catch (...) {
+        failure = std::current_exception();
+        stop = true;
+      }
+    };
+    onThreadZero([&] { beginStep(shared); });
+    team_barrier_.wait(threads);
+    for (long k = 0; !stop; ++k) {
+      stepInTeam(t, threads, shared);
+      team_barrier_.wait(threads);
+      onThreadZero([&] {
+        endStep(shared);
+        stop = !after_step() || k + 1 >= steps;
+        if (!stop) beginStep(shared);
+      });
+      team_barrier_.wait(threads);
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
+// Before the team: the sleep pass, the thread scratch, the clock and the tool.
+void Simulation::beginStep(StepShared& shared) {
   if (sleep_.enabled() && steps_ % sleep_.interval() == 0 &&
       sleep_.pass(w_, x_at_build_, y_at_build_, sleeping_max_disp_sq_))
     buildActiveSets(w_, active_);
@@ -160,54 +209,51 @@ void Simulation::step() {
   sizeThreadScratch();
   clearThreadLists();
   sizeToolTerms();  // a restored state brings its own candidates
-  std::fill(excess_by_thread_.begin(), excess_by_thread_.end(), 0.0);
-  std::exception_ptr failure;
-  long first_bad = -1;
-  int team = 1;
+  shared = StepShared{};
   // What the list-update decision reads besides the drift's maxima, as it was before the step:
   // the update itself changes both, and a thread may still be deciding when another has begun it.
-  const double sleeping_disp_sq = sleeping_max_disp_sq_;
-  const Vec2 tool_at_candidates = w_.tool.position_at_candidates;
-#pragma omp parallel if (activeParticleCount() >= kParallelMinParticles)
-  {
-    const int t = omp_get_thread_num(), threads = omp_get_num_threads();
-    // Thread 0 moves the clock and the tool; nobody reads them before the barrier.
-    Vec2 tool_before;
+  shared.sleeping_disp_sq = sleeping_max_disp_sq_;
+  shared.tool_at_candidates = w_.tool.position_at_candidates;
+  shared.tool_before = w_.tool.position;
+  time_ += params_.time_step;
+  moveTool();
+}
+
+// The step's parallel part, on every thread of the team.
+void Simulation::stepInTeam(int t, int threads, StepShared& shared) {
+  if (t == 0) shared.team = threads;
+  const double drift_start = threads > 1 ? omp_get_wtime() : 0.0;
+  driftChunk(t, threads);
+  if (threads > 1) thread_[t].work_seconds = omp_get_wtime() - drift_start;
+  team_barrier_.wait(threads);
+  const long bad = firstBadDisc(threads);
+  if (bad >= 0) {
     if (t == 0) {
-      team = threads;
-      tool_before = w_.tool.position;
-      time_ += params_.time_step;
-      moveTool();
+      shared.first_bad = bad;
+      w_.tool.position = shared.tool_before;  // as it was: the step stops before the tool moves
     }
-    const double drift_start = threads > 1 ? omp_get_wtime() : 0.0;
-    driftChunk(t, threads);
-    if (threads > 1) work_seconds_by_thread_[t] = omp_get_wtime() - drift_start;
-    team_barrier_.wait(threads);
-    const long bad = firstBadDisc(threads);
-    if (bad >= 0) {
-      if (t == 0) {
-        first_bad = bad;
-        w_.tool.position = tool_before;  // as it was: the step stops before the tool moves
-      }
-    } else {
-      const double disp_sq = maxDisplacementSq(threads, sleeping_disp_sq);
-      const ListUpdate update = listUpdateNeeded(disp_sq, tool_at_candidates);
-      if (update.pairs || update.tool) {
-        if (t == 0) {
-          try {
-            updateNeighbourLists(update);
-          } catch (...) {
-            failure = std::current_exception();
-          }
-        }
-        team_barrier_.wait(threads);  // every thread sees the new lists and failure
-      }
-      if (t == 0) addExternalWork();  // reads velocities, which the gather changes after a barrier
-      if (!failure) forcesInRegion(t, threads, true);
-    }
+    return;
   }
-  if (failure) std::rethrow_exception(failure);
-  if (first_bad < 0) balancer_.update(team, work_seconds_by_thread_);
+  const double disp_sq = maxDisplacementSq(threads, shared.sleeping_disp_sq);
+  const ListUpdate update = listUpdateNeeded(disp_sq, shared.tool_at_candidates);
+  if (update.pairs || update.tool) {
+    if (t == 0) {
+      try {
+        updateNeighbourLists(update);
+      } catch (...) {
+        shared.failure = std::current_exception();
+      }
+    }
+    team_barrier_.wait(threads);  // every thread sees the new lists and the failure
+  }
+  if (t == 0) addExternalWork();  // reads velocities, which the gather changes after a barrier
+  if (!shared.failure) forcesInRegion(t, threads, true);
+}
+
+// After the team: its failures, the balancers, the broken bonds and the invariants.
+void Simulation::endStep(const StepShared& shared) {
+  if (shared.failure) std::rethrow_exception(shared.failure);
+  const long first_bad = shared.first_bad;
   if (first_bad >= 0) {
     const ParticleArrays& p = w_.particles;
     std::ostringstream s;
@@ -215,6 +261,7 @@ void Simulation::step() {
       << p.y[first_bad] << " m); the time step is probably above the stability limit";
     throw SimulationError(steps_, first_bad, s.str());
   }
+  updateBalancer(shared.team);
   finishForces();
   checkInvariants();
   ++steps_;
@@ -224,7 +271,6 @@ void Simulation::computeForces(bool kick) {
   sizeThreadScratch();
   clearThreadLists();
   sizeToolTerms();
-  std::fill(excess_by_thread_.begin(), excess_by_thread_.end(), 0.0);
   resetForceSums();
 #pragma omp parallel if (activeParticleCount() >= kParallelMinParticles)
   forcesInRegion(omp_get_thread_num(), omp_get_num_threads(), kick);
@@ -242,7 +288,7 @@ void Simulation::forcesInRegion(int t, int threads, bool kick) {
   const double forces_end = threads > 1 ? omp_get_wtime() : 0.0;
   team_barrier_.wait(threads);
   bool broke = false;  // the same answer on every thread: the team takes the same branch
-  for (int u = 0; u < threads; ++u) broke = broke || !broken_by_thread_[u].empty();
+  for (int u = 0; u < threads; ++u) broke = broke || !thread_[u].broken.empty();
   if (broke) {
     if (t == 0) addBrokenBondPairs();  // a pair whose bond broke just now touches in this very step
     team_barrier_.wait(threads);
@@ -250,7 +296,7 @@ void Simulation::forcesInRegion(int t, int threads, bool kick) {
   const double gather_start = threads > 1 ? omp_get_wtime() : 0.0;
   gatherAndKickChunk(t, threads, kick);
   // The thread's work in the step, without its waits at the barriers (the drift's is in already).
-  if (threads > 1) work_seconds_by_thread_[t] += (forces_end - start) + (omp_get_wtime() - gather_start);
+  if (threads > 1) thread_[t].work_seconds += (forces_end - start) + (omp_get_wtime() - gather_start);
 }
 
 namespace {
@@ -281,9 +327,9 @@ inline void driftDisc(const DriftArrays& d, long i, double dt, double half, doub
 }  // namespace
 
 // The first disc of thread t's share of the team's work: the first disc of its bond chunk (its
-// chunk of discs, without bonds), never before the previous thread's. The drift and the gather
-// take the discs from there, and the contacts the pairs (contactChunkStart), so a thread works
-// on the discs its bonds reach and their cache lines stay on its core.
+// chunk of discs, without bonds), never before the previous thread's. Its drift and gather
+// (discChunkOf), contacts (contactChunkStart) and tool candidates (toolChunk) start there, so a
+// thread works on the discs its bonds reach and their cache lines stay on its core.
 std::int32_t Simulation::firstDiscOf(int t, int threads) const {
   const long m = static_cast<long>(active_.all ? w_.bonds.size() : active_.bonds.size());
   const long discs = activeParticleCount();
@@ -298,7 +344,9 @@ std::int32_t Simulation::firstDiscOf(int t, int threads) const {
   return first;
 }
 
-// [lo, hi) of the awake discs' positions for thread t (see firstDiscOf).
+// [lo, hi) of the awake discs' positions for thread t's drift and gather (see firstDiscOf). A
+// split of their own, balanced on their own times, measured no faster on the default cut: the
+// discs between the two splits' bounds then cross between the cores twice a step.
 void Simulation::discChunkOf(int t, int threads, long& lo, long& hi) const {
   const long n = activeParticleCount();
   const auto position = [&](int u) -> long {
@@ -310,6 +358,14 @@ void Simulation::discChunkOf(int t, int threads, long& lo, long& hi) const {
   };
   lo = position(t);
   hi = position(t + 1);
+}
+
+// After a step of a team: the split moves toward equal times for the whole step.
+void Simulation::updateBalancer(int team) {
+  if (team < 2) return;
+  seconds_by_thread_.resize(team);
+  for (int t = 0; t < team; ++t) seconds_by_thread_[t] = thread_[t].work_seconds;
+  balancer_.update(team, seconds_by_thread_);
 }
 
 void Simulation::driftChunk(int t, int threads) {
@@ -333,20 +389,20 @@ void Simulation::driftChunk(int t, int threads) {
       const long i = activeParticle(a);
       if (!std::isfinite(p.x[i] + p.y[i] + p.rotation[i])) first_bad = i;
     }
-  disp_by_thread_[t] = max_disp_sq;
-  bad_by_thread_[t] = first_bad;
+  thread_[t].disp_sq = max_disp_sq;
+  thread_[t].first_bad = first_bad;
   addExternalLoadsToChunk(lo, hi);
 }
 
 long Simulation::firstBadDisc(int threads) const {
   long first_bad = std::numeric_limits<long>::max();
-  for (int t = 0; t < threads; ++t) first_bad = std::min(first_bad, bad_by_thread_[t]);
+  for (int t = 0; t < threads; ++t) first_bad = std::min(first_bad, thread_[t].first_bad);
   return first_bad == std::numeric_limits<long>::max() ? -1 : first_bad;
 }
 
 double Simulation::maxDisplacementSq(int threads, double sleeping_disp_sq) const {
   double max_disp_sq = sleeping_disp_sq;
-  for (int t = 0; t < threads; ++t) max_disp_sq = std::max(max_disp_sq, disp_by_thread_[t]);
+  for (int t = 0; t < threads; ++t) max_disp_sq = std::max(max_disp_sq, thread_[t].disp_sq);
   return max_disp_sq;
 }
 
@@ -435,8 +491,8 @@ void Simulation::rebuildPairs() {
 void Simulation::addBrokenBondPairs() {
   const BondArrays& b = w_.bonds;
   added_.clear();
-  for (const auto& events : broken_by_thread_)
-    for (const BreakRecord& e : events) {
+  for (const ThreadScratch& s : thread_)
+    for (const BreakRecord& e : s.broken) {
       const std::int32_t lo = std::min(b.i[e.bond], b.j[e.bond]), hi = std::max(b.i[e.bond], b.j[e.bond]);
       const std::int32_t bond = bondBetween(lo, hi);  // another bond may still join them
       if (b.broken[bond] && withinCutoff(x_at_build_, y_at_build_, w_.particles.radius, lo, hi, params_.skin))
@@ -481,7 +537,7 @@ void Simulation::addBrokenBondPairs() {
       excess = std::max(excess, pairContact(to));
     }
   }
-  excess_by_thread_[0] = std::max(excess_by_thread_[0], excess);  // a maximum: any order
+  thread_[0].excess = std::max(thread_[0].excess, excess);  // a maximum: any order
   rebuildGatherIndex();
 }
 
@@ -558,8 +614,8 @@ void Simulation::addExternalLoadsToChunk(long lo, long hi) {
 void Simulation::addDeferredTerms(long lo, long hi) {
   if (lo >= hi) return;
   const std::int32_t first = activeParticle(lo), last = activeParticle(hi - 1);
-  for (const auto& shared : shared_by_thread_) addDeferred(shared, first, last);
-  for (const auto& shared : shared_contacts_by_thread_) addDeferred(shared, first, last);
+  for (const ThreadScratch& s : thread_) addDeferred(s.shared_bonds, first, last);
+  for (const ThreadScratch& s : thread_) addDeferred(s.shared_contacts, first, last);
   addDeferred(joined_terms_, first, last);
 }
 
@@ -587,10 +643,10 @@ void Simulation::finishForces() {
   BondArrays& b = w_.bonds;
   const double now = time_;
   last_broken_.clear();
-  for (const auto& softened : softened_by_thread_)
-    for (const double e : softened) softening_dissipated_ += e;
-  for (auto& events : broken_by_thread_)
-    for (const BreakRecord& e : events) {
+  for (const ThreadScratch& s : thread_)
+    for (const double e : s.softened) softening_dissipated_ += e;
+  for (const ThreadScratch& s : thread_)
+    for (const BreakRecord& e : s.broken) {
       b.addFailure(e.bond, e.mode, now);
       fracture_dissipated_ += e.released_energy;
       ++w_.particles.bonds_broken[b.i[e.bond]];
@@ -598,7 +654,7 @@ void Simulation::finishForces() {
       last_broken_.push_back({e.bond, now});
     }
   double excess = tool_overlap_excess_;
-  for (const double v : excess_by_thread_) excess = std::max(excess, v);
+  for (const ThreadScratch& s : thread_) excess = std::max(excess, s.excess);
   overlap_excess_ = excess;
 }
 

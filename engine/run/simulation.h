@@ -2,6 +2,8 @@
 // The time step: velocity Verlet as a fixed sequence of named phases (LAMMPS style).
 #include <array>
 #include <cstdint>
+#include <exception>
+#include <functional>
 #include <vector>
 
 #include "engine/run/force_balancer.h"
@@ -60,6 +62,10 @@ class Simulation {
   Simulation(World& world, const SimulationParams& params);
 
   void step();
+  // Up to `steps` steps with one team of threads; after_step runs after each on one thread
+  // (the others wait) and returns false to stop there. An exception from a step or from
+  // after_step ends the call and propagates, as from step().
+  void advance(long steps, const std::function<bool()>& after_step);
   double time() const { return time_; }
   long steps() const { return steps_; }
   const SimulationParams& params() const { return params_; }
@@ -86,6 +92,17 @@ class Simulation {
  private:
   // Phases; the *Chunk ones run on every thread of the step's one parallel region, each on
   // its contiguous share of the (awake) elements.
+  // What a step's team shares besides the World: written before a barrier, read after it.
+  struct StepShared {
+    std::exception_ptr failure;  // of the list update
+    long first_bad = -1;         // the first disc whose position is not finite
+    int team = 1;
+    double sleeping_disp_sq = 0;  // m^2, as before the step
+    Vec2 tool_at_candidates{0, 0}, tool_before{0, 0};
+  };
+  void beginStep(StepShared& shared);  // serial, before the team
+  void stepInTeam(int t, int threads, StepShared& shared);
+  void endStep(const StepShared& shared);  // serial, after the team
   void driftChunk(int t, int threads);
   long firstBadDisc(int threads) const;  // first non-finite disc after the drift, or -1
   double maxDisplacementSq(int threads, double sleeping_disp_sq) const;  // since the last list build
@@ -110,6 +127,7 @@ class Simulation {
   void sumToolTerms();
   std::int32_t firstDiscOf(int t, int threads) const;  // of thread t's share of the work
   void discChunkOf(int t, int threads, long& lo, long& hi) const;  // awake positions
+  void updateBalancer(int team);
   long contactChunkStart(int t, int threads) const;  // the first (awake) pair of thread t
   void contactChunk(int t, int threads);
   struct SharedContactTerm;
@@ -153,8 +171,6 @@ class Simulation {
     double released_energy;  // J
     FailureMode mode;
   };
-  std::vector<std::vector<BreakRecord>> broken_by_thread_;
-  std::vector<std::vector<double>> softened_by_thread_;  // J dissipated by damage growth, by bond
   // The bond loop adds each bond's force, torques and damping straight into its discs' sums
   // (p.fx, p.fy, p.torque, p.damping_dissipated), in bond order: the order the gather summed them
   // in. A disc that some earlier thread's bonds also reach is shared: its terms wait in the
@@ -164,7 +180,6 @@ class Simulation {
     double fx, fy, torque, dissipated;  // N, N, N m, J
     double stress_transverse, stress_shear;  // N m: the bond's term of the disc stress (x V)
   };
-  std::vector<std::vector<SharedBondTerm>> shared_by_thread_;
   // The contact phase adds each contact's terms straight into its discs' sums, in pair order,
   // where the thread owns the disc (engine/run/contact_phase.cpp); the others wait here, and
   // the gather adds them after the bonds' shared terms, in thread order, then the terms of
@@ -174,15 +189,23 @@ class Simulation {
     double fx, fy, torque, dissipated, friction;  // N, N, N m, J (damping), J (friction)
     double stress_transverse, stress_shear;       // N m: the contact's term of the disc stress
   };
-  std::vector<std::vector<SharedContactTerm>> shared_contacts_by_thread_;
+  // What each thread of the team writes in a step, a cache line apart from the next thread's:
+  // two cores writing into one line pass it back and forth at each write.
+  struct alignas(64) ThreadScratch {
+    std::vector<BreakRecord> broken;
+    std::vector<double> softened;  // J dissipated by damage growth, by bond
+    std::vector<SharedBondTerm> shared_bonds;
+    std::vector<SharedContactTerm> shared_contacts;
+    double disp_sq = 0;  // the drift's largest displacement since the list build, squared, m^2
+    long first_bad = 0;  // the drift's first disc whose position is not finite (LONG_MAX: none)
+    double excess = 0;   // the contacts' largest overlap beyond max_overlap_fraction, m
+    double work_seconds = 0;  // the thread's work in the step without its waits, s
+  };
+  std::vector<ThreadScratch> thread_;
   std::vector<SharedContactTerm> joined_terms_;
   // The bonds' terms of each disc's fibre-plane traction times its volume, N m (only when
   // disc_stress_); the gather adds the contacts' and the tool's, divides and zeroes them.
   std::vector<double> bond_stress_transverse_, bond_stress_shear_;
-  // Per-thread maxima of the step: displacement since the list build (squared), overlap
-  // beyond max_overlap_fraction of the smaller radius (m).
-  std::vector<double> disp_by_thread_, excess_by_thread_;
-  std::vector<long> bad_by_thread_;
   double tool_overlap_excess_ = 0;  // m
   // Per tool candidate, this step: its terms of the tool's sums (engine/run/tool_phase.cpp).
   struct ToolTerms {
@@ -204,8 +227,8 @@ class Simulation {
   double sleeping_max_disp_sq_ = 0;  // of the sleeping discs since the last list build
   long active_particle_steps_ = 0;
   TeamBarrier team_barrier_;  // the step's barriers (team_barrier.h)
-  ForceBalancer balancer_;  // the team's split of the bonds and pairs (force_balancer.h)
-  std::vector<double> work_seconds_by_thread_;  // each thread's work in the last step (no waits), s
+  ForceBalancer balancer_;  // the team's split of the bonds, discs and pairs (force_balancer.h)
+  std::vector<double> seconds_by_thread_;  // scratch of its update
   bool disc_stress_ = false;  // some bond type fails on the disc stress (engine/run/disc_stress.h)
 };
 

@@ -2,13 +2,17 @@
 // sums where the thread owns the disc and defers the rest to the gather
 // (engine/run/contact_phase.cpp). The result must not depend on the team: positions,
 // velocities and every disc's dissipation accounts bit for bit on 1, 2 and 3 threads. And the
-// accounts must close: what the contacts dissipate is what the discs lose.
+// accounts must close: what the contacts dissipate is what the discs lose. Simulation::advance
+// (one team for many steps) must give the step-by-step result, stop where after_step says,
+// and pass on a step's failure.
 #include <gtest/gtest.h>
 #include <omp.h>
 
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 
+#include "engine/run/diagnostics.h"
 #include "engine/run/simulation.h"
 
 namespace chipdem {
@@ -46,13 +50,24 @@ struct PackingRun {
 };
 
 // dt = 2e-7 s is about 1/40 of a binary contact's duration (bench/compare_lammps.cpp).
+SimulationParams packingParams(double time_step) { return SimulationParams{time_step, 0.0, 1e-4, 0.5, {}, {}}; }
+
 void runOn(int threads, int steps, PackingRun& r, double time_step = 2e-7) {
   omp_set_num_threads(threads);
-  Simulation sim(r.world, SimulationParams{time_step, 0.0, 1e-4, 0.5, {}, {}});
+  Simulation sim(r.world, packingParams(time_step));
   r.initial = sim.energy();
   for (int s = 0; s < steps; ++s) sim.step();
   r.final = sim.energy();
   omp_set_num_threads(omp_get_num_procs());
+}
+
+void expectSameDiscs(const World& a, const World& b) {
+  EXPECT_EQ(a.particles.x, b.particles.x);
+  EXPECT_EQ(a.particles.vy, b.particles.vy);
+  EXPECT_EQ(a.particles.omega, b.particles.omega);
+  EXPECT_EQ(a.particles.fx, b.particles.fx);
+  EXPECT_EQ(a.particles.damping_dissipated, b.particles.damping_dissipated);
+  EXPECT_EQ(a.particles.friction_dissipated, b.particles.friction_dissipated);
 }
 
 // (stored + dissipated - initial stored) / dissipated at the end.
@@ -90,6 +105,64 @@ TEST(GranularThreads, TheDissipatedEnergyIsWhatTheDiscsLose) {
   ASSERT_GT(coarse.final.dissipated(), 0.25 * coarse.initial.stored());  // a good part of it
   EXPECT_LT(std::abs(balanceMiss(coarse)), 2.0 / 40);  // twice dt / t_contact
   EXPECT_NEAR(balanceMiss(fine) / balanceMiss(coarse), 0.5, 0.15);
+}
+
+TEST(GranularThreads, AdvanceOnOneTeamGivesTheStepByStepResult) {
+  PackingRun one;
+  runOn(1, 150, one);
+  for (int threads : {2, 3}) {
+    omp_set_num_threads(threads);
+    World w = packing();
+    Simulation sim(w, packingParams(2e-7));
+    long calls = 0;
+    sim.advance(150, [&] { return ++calls > 0; });
+    omp_set_num_threads(omp_get_num_procs());
+    EXPECT_EQ(calls, 150) << threads << " threads";
+    EXPECT_EQ(sim.steps(), 150);
+    expectSameDiscs(one.world, w);
+  }
+}
+
+TEST(GranularThreads, AdvanceStopsAfterTheStepWhoseCallReturnsFalse) {
+  PackingRun stepped;
+  runOn(1, 37, stepped);
+  omp_set_num_threads(2);
+  World w = packing();
+  Simulation sim(w, packingParams(2e-7));
+  sim.advance(150, [&] { return sim.steps() < 37; });
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(sim.steps(), 37);
+  expectSameDiscs(stepped.world, w);
+}
+
+TEST(GranularThreads, AdvancePassesOnTheFailureOfAStepOrOfItsCall) {
+  omp_set_num_threads(2);
+  {
+    World w = packing();
+    Simulation sim(w, packingParams(2e-7));
+    EXPECT_THROW(sim.advance(150, [&] {
+      if (sim.steps() == 20) throw std::runtime_error("from after_step");
+      return true;
+    }), std::runtime_error);
+    EXPECT_EQ(sim.steps(), 20);
+  }
+  // A step far above the contacts' stability limit: the overlap check stops the run at the
+  // same step as step() does.
+  long failed_at[2] = {-1, -1};
+  for (int use_advance : {0, 1}) {
+    World w = packing();
+    Simulation sim(w, packingParams(2e-4));
+    try {
+      if (use_advance) sim.advance(1000, [] { return true; });
+      else
+        for (int s = 0; s < 1000; ++s) sim.step();
+    } catch (const SimulationError& e) {
+      failed_at[use_advance] = e.step();
+    }
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_GE(failed_at[0], 0) << "the unstable packing did not fail";
+  EXPECT_EQ(failed_at[0], failed_at[1]);
 }
 
 }  // namespace
