@@ -32,19 +32,24 @@ void ForceBalancer::update(int threads, const std::vector<double>& seconds) {
     bounds_.resize(threads + 1);
     for (int t = 0; t <= threads; ++t) bounds_[t] = static_cast<double>(t) / threads;
   }
+  // The member scratch: no allocation in the step.
+  std::vector<double>& rate = rate_;
+  std::vector<double>& target = target_;
+  std::vector<double>& share = share_;
+  std::vector<char>& held = held_;
+  rate.resize(threads);
+  target.resize(threads);
+  share.resize(threads);
+  held.assign(threads, 0);
   // Rate of thread t: its share per second; the split that equalises times gives each thread
   // a share in proportion to its rate.
-  std::vector<double> rate(threads);
   for (int t = 0; t < threads; ++t) {
-    const double share = bounds_[t + 1] - bounds_[t];
     if (!(seconds[t] > 0) || !std::isfinite(seconds[t])) return;  // no measurement: keep the split
-    rate[t] = share / seconds[t];
+    rate[t] = (bounds_[t + 1] - bounds_[t]) / seconds[t];
   }
   // The target shares: in proportion to the rates, none below the minimum (those that would
   // be are held at it and the rest share what is left, in proportion to their rates).
   const double min_share = kMinShareOfEqual / threads;
-  std::vector<double> target(threads);
-  std::vector<bool> held(threads, false);
   for (bool changed = true; changed;) {
     changed = false;
     double free_rate = 0, left = 1;
@@ -54,11 +59,10 @@ void ForceBalancer::update(int threads, const std::vector<double>& seconds) {
     }
     for (int t = 0; t < threads; ++t) {
       target[t] = held[t] ? min_share : left * rate[t] / free_rate;
-      if (!held[t] && target[t] < min_share) held[t] = changed = true;
+      if (!held[t] && target[t] < min_share) held[t] = 1, changed = true;
     }
   }
   // Old shares and targets both sum to 1 and respect the minimum, so their blend does too.
-  std::vector<double> share(threads);
   double sum = 0;
   for (int t = 0; t < threads; ++t) {
     share[t] = (1 - kBlend) * (bounds_[t + 1] - bounds_[t]) + kBlend * target[t];

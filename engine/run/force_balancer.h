@@ -20,6 +20,8 @@ class ForceBalancer {
  private:
   int threads_ = 0;              // team size the bounds are for
   std::vector<double> bounds_;   // threads_ + 1 fractions from 0 to 1, ascending
+  std::vector<double> rate_, target_, share_;  // scratch of update
+  std::vector<char> held_;
 };
 
 }  // namespace chipdem
