@@ -7,6 +7,10 @@ target_link_libraries(chipdem_compare_granular PRIVATE engine OpenMP::OpenMP_CXX
 add_executable(chipdem_bench_scaling bench_scaling.cpp)
 target_link_libraries(chipdem_bench_scaling PRIVATE engine OpenMP::OpenMP_CXX)
 
+# Two threads against one on the default cut, in turn, one thread pinned to each core.
+add_executable(chipdem_bench_thread_pairs bench_thread_pairs.cpp)
+target_link_libraries(chipdem_bench_thread_pairs PRIVATE engine OpenMP::OpenMP_CXX)
+
 # Benchmarks (Google Benchmark, only when found).
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
