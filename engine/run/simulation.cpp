@@ -278,8 +278,9 @@ void Simulation::computeForces(bool kick) {
 }
 
 // Called by every thread of the team: its share of the bonds, the contacts and the tool's
-// candidates (each on the thread whose discs they touch). No listed pair has an intact bond, so the contacts do
-// not wait for the bonds; the pairs of bonds broken in this step join the list after them.
+// candidates (each on the thread whose discs they touch). No listed pair has an intact bond,
+// so the contacts do not wait for the bonds; the pairs of bonds broken in this step join the
+// list after them.
 void Simulation::forcesInRegion(int t, int threads, bool kick) {
   const double start = threads > 1 ? omp_get_wtime() : 0.0;
   bondChunk(t, threads);
