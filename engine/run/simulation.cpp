@@ -151,9 +151,17 @@ void Simulation::sizeThreadScratch() {
 void Simulation::step() {
   StepShared shared;
   beginStep(shared);
-#pragma omp parallel if (activeParticleCount() >= kParallelMinParticles)
-  stepInTeam(omp_get_thread_num(), omp_get_num_threads(), shared);
+  if (wantsTeam()) {
+#pragma omp parallel
+    stepInTeam(omp_get_thread_num(), omp_get_num_threads(), shared);
+  } else {
+    stepInTeam(0, 1, shared);  // no region: even a team of one costs libgomp's futex calls
+  }
   endStep(shared);
+}
+
+bool Simulation::wantsTeam() const {
+  return omp_get_max_threads() > 1 && activeParticleCount() >= kParallelMinParticles;
 }
 
 // One team for all the steps: no fork and join per step (3.2 us on two threads here,
@@ -161,7 +169,7 @@ void Simulation::step() {
 // others wait at the barrier; all read `stop` after it, so the whole team leaves together.
 void Simulation::advance(long steps, const std::function<bool()>& after_step) {
   if (steps <= 0) return;
-  if (omp_get_max_threads() < 2 || activeParticleCount() < kParallelMinParticles) {
+  if (!wantsTeam()) {
     for (long k = 0; k < steps; ++k) {
       step();
       if (!after_step()) return;
@@ -272,8 +280,12 @@ void Simulation::computeForces(bool kick) {
   clearThreadLists();
   sizeToolTerms();
   resetForceSums();
-#pragma omp parallel if (activeParticleCount() >= kParallelMinParticles)
-  forcesInRegion(omp_get_thread_num(), omp_get_num_threads(), kick);
+  if (wantsTeam()) {
+#pragma omp parallel
+    forcesInRegion(omp_get_thread_num(), omp_get_num_threads(), kick);
+  } else {
+    forcesInRegion(0, 1, kick);
+  }
   finishForces();
 }
 

@@ -100,6 +100,7 @@ class Simulation {
     double sleeping_disp_sq = 0;  // m^2, as before the step
     Vec2 tool_at_candidates{0, 0}, tool_before{0, 0};
   };
+  bool wantsTeam() const;  // more than one thread allowed and enough awake discs
   void beginStep(StepShared& shared);  // serial, before the team
   void stepInTeam(int t, int threads, StepShared& shared);
   void endStep(const StepShared& shared);  // serial, after the team
