@@ -165,18 +165,10 @@ double Simulation::contactLoop(long lo, long hi, PairAt pair, Owns owns,
 // between the cores every step. Any split gives the same sums (ContactOwner).
 long Simulation::contactChunkStart(int t, int threads) const {
   const long n = static_cast<long>(active_.all ? w_.pairs.size() : active_.pairs.size());
-  if (t == 0) return 0;
-  if (t >= threads) return n;
-  const std::int32_t first_disc = firstDiscOf(t, threads);
   const std::int32_t* pi = w_.pairs.i.data();
   const std::int32_t* awake = active_.pairs.data();
-  long lo = 0, hi = n;  // the first position whose pair's i is >= first_disc
-  while (lo < hi) {
-    const long mid = (lo + hi) / 2;
-    if (pi[active_.all ? mid : awake[mid]] < first_disc) lo = mid + 1;
-    else hi = mid;
-  }
-  return lo;
+  const bool all = active_.all;
+  return firstPositionOf(t, threads, n, [pi, awake, all](long a) { return pi[all ? a : awake[a]]; });
 }
 
 void Simulation::contactChunk(int t, int threads) {

@@ -32,20 +32,16 @@ void ForceBalancer::update(int threads, const std::vector<double>& seconds) {
     bounds_.resize(threads + 1);
     for (int t = 0; t <= threads; ++t) bounds_[t] = static_cast<double>(t) / threads;
   }
-  // The member scratch: no allocation in the step.
-  std::vector<double>& rate = rate_;
-  std::vector<double>& target = target_;
-  std::vector<double>& share = share_;
-  std::vector<char>& held = held_;
-  rate.resize(threads);
-  target.resize(threads);
-  share.resize(threads);
-  held.assign(threads, 0);
+  // Member scratch: no allocation in the step once the team size is known.
+  rate_.resize(threads);
+  target_.resize(threads);
+  share_.resize(threads);
+  held_.assign(threads, 0);
   // Rate of thread t: its share per second; the split that equalises times gives each thread
   // a share in proportion to its rate.
   for (int t = 0; t < threads; ++t) {
     if (!(seconds[t] > 0) || !std::isfinite(seconds[t])) return;  // no measurement: keep the split
-    rate[t] = (bounds_[t + 1] - bounds_[t]) / seconds[t];
+    rate_[t] = (bounds_[t + 1] - bounds_[t]) / seconds[t];
   }
   // The target shares: in proportion to the rates, none below the minimum (those that would
   // be are held at it and the rest share what is left, in proportion to their rates).
@@ -54,21 +50,24 @@ void ForceBalancer::update(int threads, const std::vector<double>& seconds) {
     changed = false;
     double free_rate = 0, left = 1;
     for (int t = 0; t < threads; ++t) {
-      if (held[t]) left -= min_share;
-      else free_rate += rate[t];
+      if (held_[t]) left -= min_share;
+      else free_rate += rate_[t];
     }
     for (int t = 0; t < threads; ++t) {
-      target[t] = held[t] ? min_share : left * rate[t] / free_rate;
-      if (!held[t] && target[t] < min_share) held[t] = 1, changed = true;
+      target_[t] = held_[t] ? min_share : left * rate_[t] / free_rate;
+      if (!held_[t] && target_[t] < min_share) {
+        held_[t] = 1;
+        changed = true;
+      }
     }
   }
   // Old shares and targets both sum to 1 and respect the minimum, so their blend does too.
   double sum = 0;
   for (int t = 0; t < threads; ++t) {
-    share[t] = (1 - kBlend) * (bounds_[t + 1] - bounds_[t]) + kBlend * target[t];
-    sum += share[t];
+    share_[t] = (1 - kBlend) * (bounds_[t + 1] - bounds_[t]) + kBlend * target_[t];
+    sum += share_[t];
   }
-  for (int t = 0; t < threads; ++t) bounds_[t + 1] = bounds_[t] + share[t] / sum;
+  for (int t = 0; t < threads; ++t) bounds_[t + 1] = bounds_[t] + share_[t] / sum;
   bounds_[threads] = 1.0;
 }
 

@@ -145,9 +145,9 @@ void Simulation::sizeThreadScratch() {
 
 // One parallel region per step (advance: one for many): the team meets at two barriers, after
 // the drift and after the forces (bonds, contacts, tool), plus one after a list update and one
-// after a step that broke bonds. Every thread reads the same shared values at the same point to decide
-// whether there is a list update (or a broken bond, or a non-finite disc), so the whole team
-// takes the same branch. Small systems run without a team (kParallelMinParticles).
+// after a step that broke bonds. Every thread reads the same shared values at the same point to
+// decide whether there is a list update (or a broken bond, or a non-finite disc), so the whole
+// team takes the same branch. Small systems run without a team (kParallelMinParticles).
 void Simulation::step() {
   StepShared shared;
   beginStep(shared);
@@ -176,7 +176,7 @@ void Simulation::advance(long steps, const std::function<bool()>& after_step) {
     }
     return;
   }
-  sizeThreadScratch();
+  sizeThreadScratch();  // for the whole team, before it starts (beginStep runs inside it)
   StepShared shared;
   std::exception_ptr failure;
   bool stop = false;
@@ -258,7 +258,7 @@ void Simulation::stepInTeam(int t, int threads, StepShared& shared) {
   if (!shared.failure) forcesInRegion(t, threads, true);
 }
 
-// After the team: its failures, the balancers, the broken bonds and the invariants.
+// After the team: its failures, the balancer, the broken bonds and the invariants.
 void Simulation::endStep(const StepShared& shared) {
   if (shared.failure) std::rethrow_exception(shared.failure);
   const long first_bad = shared.first_bad;
@@ -362,15 +362,9 @@ std::int32_t Simulation::firstDiscOf(int t, int threads) const {
 // discs between the two splits' bounds then cross between the cores twice a step.
 void Simulation::discChunkOf(int t, int threads, long& lo, long& hi) const {
   const long n = activeParticleCount();
-  const auto position = [&](int u) -> long {
-    if (u == 0) return 0;
-    if (u >= threads) return n;
-    const std::int32_t first = firstDiscOf(u, threads);
-    if (active_.all) return std::min<long>(first, n);
-    return std::lower_bound(active_.particles.begin(), active_.particles.end(), first) - active_.particles.begin();
-  };
-  lo = position(t);
-  hi = position(t + 1);
+  const auto discAt = [this](long a) { return activeParticle(a); };
+  lo = firstPositionOf(t, threads, n, discAt);
+  hi = firstPositionOf(t + 1, threads, n, discAt);
 }
 
 // After a step of a team: the split moves toward equal times for the whole step.

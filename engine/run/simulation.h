@@ -127,6 +127,21 @@ class Simulation {
   void toolContact(std::size_t ci);
   void sumToolTerms();
   std::int32_t firstDiscOf(int t, int threads) const;  // of thread t's share of the work
+  // Of n positions whose discs ascend (discAt(k)), the first at or after thread t's first disc:
+  // 0 for thread 0, n past the last thread. Where t's share of those elements starts.
+  template <class DiscAt>
+  long firstPositionOf(int t, int threads, long n, DiscAt discAt) const {
+    if (t == 0) return 0;
+    if (t >= threads) return n;
+    const std::int32_t first = firstDiscOf(t, threads);
+    long lo = 0, hi = n;
+    while (lo < hi) {
+      const long mid = (lo + hi) / 2;
+      if (discAt(mid) < first) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo;
+  }
   void discChunkOf(int t, int threads, long& lo, long& hi) const;  // awake positions
   void updateBalancer(int team);
   long contactChunkStart(int t, int threads) const;  // the first (awake) pair of thread t

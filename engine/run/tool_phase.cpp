@@ -34,14 +34,11 @@ void Simulation::sizeToolTerms() {
 void Simulation::toolChunk(int t, int threads) {
   const ToolState& tool = w_.tool;
   if (!tool.shape || tool.candidates.empty()) return;
-  const auto& cand = tool.candidates;
-  const auto from = [&](int u) -> std::size_t {
-    if (u == 0) return 0;
-    if (u >= threads) return cand.size();
-    return std::lower_bound(cand.begin(), cand.end(), firstDiscOf(u, threads)) - cand.begin();
-  };
-  const std::size_t lo = from(t), hi = std::max(lo, from(t + 1));
-  for (std::size_t ci = lo; ci < hi; ++ci) toolContact(ci);
+  const long n = static_cast<long>(tool.candidates.size());
+  const auto discAt = [&cand = tool.candidates](long c) { return cand[c]; };  // ascending
+  const long lo = firstPositionOf(t, threads, n, discAt);
+  const long hi = std::max(lo, firstPositionOf(t + 1, threads, n, discAt));
+  for (long ci = lo; ci < hi; ++ci) toolContact(static_cast<std::size_t>(ci));
 }
 
 // Candidate ci's contact with the tool: its force, torque and lever for the gather, and its

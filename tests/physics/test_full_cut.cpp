@@ -72,7 +72,9 @@ TEST(FullCut, RepeatedRunIsBitIdentical) {
 
 TEST(FullCut, OneAndTwoThreadsGiveBitIdenticalResults) {
   // Every sum is per element or per particle in a fixed order (ARCHITECTURE.md), so the thread
-  // count changes the speed only.
+  // count changes the speed only. This short preview cut (about 200 discs) runs below
+  // kParallelMinParticles, so it checks numerics.threads end to end; the teams themselves are
+  // checked in test_granular_threads.cpp (with a tool) and test_sleep.cpp (bonded).
   SceneSpec one = shortCut(90.0), two = shortCut(90.0);
   one.numerics.threads = 1;
   two.numerics.threads = 2;

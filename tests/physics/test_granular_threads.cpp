@@ -4,13 +4,17 @@
 // velocities and every disc's dissipation accounts bit for bit on 1, 2 and 3 threads. And the
 // accounts must close: what the contacts dissipate is what the discs lose. Simulation::advance
 // (one team for many steps) must give the step-by-step result, stop where after_step says,
-// and pass on a step's failure.
+// and pass on a step's failure. A tool pushed into the packing's side touches discs of every
+// row, so its candidates fall to every thread (engine/run/tool_phase.cpp): the discs and the
+// tool's force, contour and work must still be those of one thread.
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include <vector>
 
 #include "engine/run/diagnostics.h"
 #include "engine/run/simulation.h"
@@ -105,6 +109,67 @@ TEST(GranularThreads, TheDissipatedEnergyIsWhatTheDiscsLose) {
   ASSERT_GT(coarse.final.dissipated(), 0.25 * coarse.initial.stored());  // a good part of it
   EXPECT_LT(std::abs(balanceMiss(coarse)), 2.0 / 40);  // twice dt / t_contact
   EXPECT_NEAR(balanceMiss(fine) / balanceMiss(coarse), 0.5, 0.15);
+}
+
+// The packing with a tool whose rake face (vertical, taller than the packing's 40 rows of
+// 1.73 radii) stands a tenth of a radius into the left column, moving into it at 1 m/s.
+World packingWithTool() {
+  World w = packing();
+  ToolGeometry g;
+  g.clearance_angle_rad = 10 * M_PI / 180;
+  g.edge_radius = 0.1 * kRadius;
+  g.rake_face_length = 80 * kRadius;
+  g.flank_face_length = 10 * kRadius;
+  ToolState& tool = w.tool;
+  tool.shape.emplace(g);
+  tool.contact = w.particle_contact;
+  double left = 1e300;
+  for (std::size_t k = 0; k < w.particles.size(); ++k) left = std::min(left, w.particles.x[k] - kRadius);
+  tool.position = Vec2(left - g.edge_radius + 0.1 * kRadius, -2 * kRadius);
+  tool.velocity = Vec2(1.0, 0);
+  tool.spring.assign(w.particles.size(), 0.0);
+  tool.contour.reset(tool.shape->flankEnd(), tool.shape->rakeEnd(), kRadius);
+  return w;
+}
+
+struct ToolRun {
+  World world = packingWithTool();
+  EnergySnapshot energy;
+};
+
+void runToolOn(int threads, ToolRun& r) {
+  omp_set_num_threads(threads);
+  Simulation sim(r.world, packingParams(2e-7));
+  sim.advance(300, [] { return true; });
+  r.energy = sim.energy();
+  omp_set_num_threads(omp_get_num_procs());
+}
+
+TEST(GranularThreads, AToolAcrossEveryThreadsDiscsGivesTheOneThreadResult) {
+  ToolRun one;
+  runToolOn(1, one);
+  const std::vector<std::int32_t>& cand = one.world.tool.candidates;
+  const auto n = static_cast<std::int32_t>(one.world.particles.size());
+  ASSERT_FALSE(cand.empty());
+  ASSERT_LT(cand.front(), n / 4) << "the candidates must reach every thread's discs";
+  ASSERT_GT(cand.back(), 3 * n / 4);
+  ASSERT_GT(one.energy.tool_work, 0) << "the tool did not push";
+  for (int threads : {2, 3}) {
+    ToolRun r;
+    runToolOn(threads, r);
+    const World &a = one.world, &b = r.world;
+    EXPECT_EQ(a.particles.x, b.particles.x) << threads << " threads";
+    EXPECT_EQ(a.particles.vy, b.particles.vy);
+    EXPECT_EQ(a.particles.omega, b.particles.omega);
+    EXPECT_EQ(a.tool.spring, b.tool.spring);
+    EXPECT_EQ(a.tool.force_on_tool.x(), b.tool.force_on_tool.x());
+    EXPECT_EQ(a.tool.force_on_tool.y(), b.tool.force_on_tool.y());
+    EXPECT_EQ(a.tool.contour.normal_impulse, b.tool.contour.normal_impulse);
+    EXPECT_EQ(a.tool.contour.friction_work, b.tool.contour.friction_work);
+    EXPECT_EQ(one.energy.tool_work, r.energy.tool_work);
+    EXPECT_EQ(one.energy.friction_dissipated, r.energy.friction_dissipated);
+    EXPECT_EQ(one.energy.damping_dissipated, r.energy.damping_dissipated);
+  }
 }
 
 TEST(GranularThreads, AdvanceOnOneTeamGivesTheStepByStepResult) {
