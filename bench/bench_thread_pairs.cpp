@@ -1,18 +1,28 @@
-// Two threads against one on the default cutting scene, in turn within one process, with the
-// one-thread runs pinned to each core. The cores of a shared virtual machine differ in speed
-// (by 20-30 % on ours, and not always the same one), so a one-thread figure depends on where it
-// ran, and runs minutes apart meet different neighbours. Each round runs, in a rotating order,
-// a batch on core 0 alone, one on core 1 alone and one on two threads; the ratios are taken
-// within a round.
-//   ./build/bench/chipdem_bench_thread_pairs [rounds = 6] [steps per batch = 8000]
-// The scene is warmed up first (one thread, up to 30 % of the cut, as bench_cut).
+// Two threads against one on the default cutting scene, in turn within one process, with a
+// control for what the machine gives two threads.
+//   ./build/bench/chipdem_bench_thread_pairs [rounds = 8] [steps per batch = 5000]
+// A shared virtual machine's cores are not always two: at times the host runs both of ours on
+// one hardware thread (two independent threads then each run at half speed), and one core is
+// often slower than the other. So each round runs, in a rotating order, four batches:
+//   - one thread pinned to core 0, then one pinned to core 1;
+//   - the team of two threads;
+//   - two independent copies of the simulation at once, one thread pinned to each core: the
+//     most any split of the work over these two cores could give in that round ("copies").
+// A round's team / copies is the team's parallel efficiency on whatever the host gave; copies
+// over the mean of the cores alone is what the host gave (2 with two whole cores). Ratios are
+// taken within a round; the summary gives medians, and the team's speed-up over the rounds in
+// which the host gave two whole cores (copies >= 1.9x the mean of the cores).
+// The scene is warmed up first (one thread, up to 30 % of the cut, as bench_cut); the second
+// copy starts from the first's state there.
 #include <omp.h>
+#include <pthread.h>
 #include <sched.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <thread>
 #include <vector>
 
 #include "engine/run/cutting_setup.h"
@@ -21,18 +31,56 @@
 
 namespace {
 
+constexpr double kWholeCores = 1.9;  // copies over the mean of the cores alone, for "two whole cores"
+
 double median(std::vector<double> v) {
+  if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
 }
 
-void pinTo(const cpu_set_t& cores) { sched_setaffinity(0, sizeof cores, &cores); }
+void pinTo(const cpu_set_t& cores) { pthread_setaffinity_np(pthread_self(), sizeof cores, &cores); }
+
+void pinToCore(int core) {
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(core, &one);
+  pinTo(one);
+}
+
+double secondsFor(chipdem::Simulation& sim, long steps) {
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.advance(steps, [] { return true; });
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The two copies at once, one pinned thread each; each copy's own rate, summed.
+double copiesRate(chipdem::Simulation& a, chipdem::Simulation& b, long steps, double particles) {
+  double seconds[2] = {0, 0};
+  chipdem::Simulation* sims[2] = {&a, &b};
+  std::vector<std::thread> threads;
+  for (int c = 0; c < 2; ++c)
+    threads.emplace_back([&, c] {
+      pinToCore(c);
+      omp_set_num_threads(1);  // this thread's own ICV: its copy runs without a team
+      sims[c]->step();
+      seconds[c] = secondsFor(*sims[c], steps);
+    });
+  for (std::thread& t : threads) t.join();
+  return particles * static_cast<double>(steps) * (1 / seconds[0] + 1 / seconds[1]) * 1e-6;
+}
+
+struct Round {
+  double core0, core1, team, copies;
+  double mean() const { return 0.5 * (core0 + core1); }
+  bool wholeCores() const { return copies >= kWholeCores * mean(); }
+};
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int rounds = argc > 1 ? std::atoi(argv[1]) : 6;
-  const long batch = argc > 2 ? std::atol(argv[2]) : 8000;
+  const int rounds = argc > 1 ? std::atoi(argv[1]) : 8;
+  const long batch = argc > 2 ? std::atol(argv[2]) : 5000;
   if (rounds < 1 || batch < 1 || omp_get_num_procs() < 2) {
     std::fprintf(stderr, "usage: %s [rounds >= 1] [steps per batch >= 1], on a machine of 2 or more cores\n", argv[0]);
     return 2;
@@ -46,46 +94,60 @@ int main(int argc, char** argv) {
   sched_getaffinity(0, sizeof all, &all);
   omp_set_num_threads(1);
   while (setup.world.tool.position.x() <= 0.3 * setup.geometry.cut_length) sim.step();
+  chipdem::World copy_world = setup.world;
+  chipdem::Simulation copy(copy_world, setup.params);
   omp_set_num_threads(2);
   sim.step();  // the pool's second thread starts while every core is allowed
   const double particles = static_cast<double>(setup.world.particles.size());
-  const long needed = static_cast<long>(rounds) * 3 * (batch + 1);
+  const long needed = static_cast<long>(rounds) * 4 * (batch + 1);
   if (sim.steps() + needed > setup.total_steps) {
     std::fprintf(stderr, "%ld steps asked, %ld left in the cut: fewer rounds or shorter batches\n", needed,
                  setup.total_steps - sim.steps());
     return 2;
   }
-  std::vector<double> core0, core1, two, vs_faster, vs_mean;
+  std::printf("%.0f discs; M particle-steps/s per batch of %ld steps\n", particles, batch);
+  std::vector<Round> all_rounds;
   for (int r = 0; r < rounds; ++r) {
-    double rate[3];  // M particle-steps/s: core 0, core 1, two threads
-    for (int k = 0; k < 3; ++k) {
-      const int run = (r + k) % 3;
-      if (run < 2) {
-        cpu_set_t one;
-        CPU_ZERO(&one);
-        CPU_SET(run, &one);
-        pinTo(one);
-      } else {
-        pinTo(all);
+    Round round{};
+    for (int k = 0; k < 4; ++k) {
+      const int run = (r + k) % 4;
+      if (run == 3) {
+        round.copies = copiesRate(sim, copy, batch, particles);
+        continue;
       }
+      if (run < 2) pinToCore(run);
+      else pinTo(all);
       omp_set_num_threads(run < 2 ? 1 : 2);
       sim.step();  // the balancer's split for this team is known from the last batch
-      const auto t0 = std::chrono::steady_clock::now();
-      sim.advance(batch, [] { return true; });
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      rate[run] = particles * static_cast<double>(batch) / s * 1e-6;
+      const double rate = particles * static_cast<double>(batch) / secondsFor(sim, batch) * 1e-6;
+      (run == 0 ? round.core0 : run == 1 ? round.core1 : round.team) = rate;
     }
     pinTo(all);
-    core0.push_back(rate[0]);
-    core1.push_back(rate[1]);
-    two.push_back(rate[2]);
-    vs_faster.push_back(rate[2] / std::max(rate[0], rate[1]));
-    vs_mean.push_back(rate[2] / (0.5 * (rate[0] + rate[1])));
-    std::printf("round %d: core 0 %.2f, core 1 %.2f, 2 threads %.2f M particle-steps/s\n", r + 1, rate[0],
-                rate[1], rate[2]);
+    all_rounds.push_back(round);
+    std::printf("round %d: core 0 %.2f, core 1 %.2f, 2 threads %.2f, 2 copies %.2f; 2 threads / mean of cores %.3f, "
+                "copies / mean %.3f, 2 threads / copies %.3f%s\n",
+                r + 1, round.core0, round.core1, round.team, round.copies, round.team / round.mean(),
+                round.copies / round.mean(), round.team / round.copies, round.wholeCores() ? "" : "  (not two whole cores)");
   }
-  std::printf("medians of %d rounds of %ld steps: core 0 %.2f, core 1 %.2f, 2 threads %.2f M particle-steps/s; "
-              "2 threads / the faster core %.3f, / the mean of the cores %.3f\n",
-              rounds, batch, median(core0), median(core1), median(two), median(vs_faster), median(vs_mean));
+  std::vector<double> vs_faster, vs_mean, capacity, efficiency, whole_vs_mean, whole_vs_faster;
+  for (const Round& q : all_rounds) {
+    vs_faster.push_back(q.team / std::max(q.core0, q.core1));
+    vs_mean.push_back(q.team / q.mean());
+    capacity.push_back(q.copies / q.mean());
+    efficiency.push_back(q.team / q.copies);
+    if (q.wholeCores()) {
+      whole_vs_mean.push_back(q.team / q.mean());
+      whole_vs_faster.push_back(q.team / std::max(q.core0, q.core1));
+    }
+  }
+  std::printf("medians of %d rounds: 2 threads / the faster core %.3f, / the mean of the cores %.3f; "
+              "2 copies / the mean %.3f; 2 threads / 2 copies %.3f\n",
+              rounds, median(vs_faster), median(vs_mean), median(capacity), median(efficiency));
+  if (whole_vs_mean.empty())
+    std::printf("no round had two whole cores (2 copies >= %.1fx the mean of the cores alone)\n", kWholeCores);
+  else
+    std::printf("the %zu rounds with two whole cores (2 copies >= %.1fx the mean): 2 threads / the mean of the "
+                "cores %.3f, / the faster core %.3f (medians)\n",
+                whole_vs_mean.size(), kWholeCores, median(whole_vs_mean), median(whole_vs_faster));
   return 0;
 }

@@ -133,6 +133,7 @@ void Simulation::clearThreadLists() {
     s.softened.clear();
     s.shared_bonds.clear();
     s.shared_contacts.clear();
+    s.bond_terms_reach = s.contact_terms_reach = DiscSpan{};
     s.excess = 0;
   }
   joined_terms_.clear();
@@ -298,6 +299,9 @@ void Simulation::forcesInRegion(int t, int threads, bool kick) {
   bondChunk(t, threads);
   contactChunk(t, threads);
   toolChunk(t, threads);
+  ThreadScratch& own = thread_[t];
+  own.bond_terms_reach = discSpanOf(own.shared_bonds);
+  own.contact_terms_reach = discSpanOf(own.shared_contacts);
   const double forces_end = threads > 1 ? omp_get_wtime() : 0.0;
   team_barrier_.wait(threads);
   bool broke = false;  // the same answer on every thread: the team takes the same branch
@@ -307,6 +311,7 @@ void Simulation::forcesInRegion(int t, int threads, bool kick) {
     team_barrier_.wait(threads);
   }
   const double gather_start = threads > 1 ? omp_get_wtime() : 0.0;
+  if (t == toolSummingThread(threads)) sumToolTerms();
   gatherAndKickChunk(t, threads, kick);
   // The thread's work in the step, without its waits at the barriers (the drift's is in already).
   if (threads > 1) thread_[t].work_seconds += (forces_end - start) + (omp_get_wtime() - gather_start);
@@ -621,9 +626,23 @@ void Simulation::addExternalLoadsToChunk(long lo, long hi) {
 void Simulation::addDeferredTerms(long lo, long hi) {
   if (lo >= hi) return;
   const std::int32_t first = activeParticle(lo), last = activeParticle(hi - 1);
-  for (const ThreadScratch& s : thread_) addDeferred(s.shared_bonds, first, last);
-  for (const ThreadScratch& s : thread_) addDeferred(s.shared_contacts, first, last);
+  for (const ThreadScratch& s : thread_)
+    if (s.bond_terms_reach.meets(first, last)) addDeferred(s.shared_bonds, first, last);
+  for (const ThreadScratch& s : thread_)
+    if (s.contact_terms_reach.meets(first, last)) addDeferred(s.shared_contacts, first, last);
   addDeferred(joined_terms_, first, last);
+}
+
+template <class Term>
+Simulation::DiscSpan Simulation::discSpanOf(const std::vector<Term>& terms) {
+  DiscSpan span;
+  if (terms.empty()) return span;
+  span.first = span.last = terms.front().disc;
+  for (const Term& s : terms) {
+    span.first = std::min(span.first, s.disc);
+    span.last = std::max(span.last, s.disc);
+  }
+  return span;
 }
 
 template <class Term>
@@ -643,10 +662,9 @@ void Simulation::addDeferred(const std::vector<Term>& terms, std::int32_t first,
     }
 }
 
-// Sequential, after the force phases: broken bonds in bond order (released elastic energy goes
+// Sequential, after the force phases (the tool's sums are in: forcesInRegion): broken bonds in bond order (released elastic energy goes
 // to fracture, counts per particle), and the largest overlap of the step.
 void Simulation::finishForces() {
-  sumToolTerms();
   BondArrays& b = w_.bonds;
   const double now = time_;
   last_broken_.clear();

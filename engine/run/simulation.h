@@ -126,6 +126,8 @@ class Simulation {
   void toolChunk(int t, int threads);
   void toolContact(std::size_t ci);
   void sumToolTerms();
+  int toolSummingThread(int threads) const;
+  void toolCandidateChunk(int t, int threads, long& lo, long& hi) const;
   std::int32_t firstDiscOf(int t, int threads) const;  // of thread t's share of the work
   // Of n positions whose discs ascend (discAt(k)), the first at or after thread t's first disc:
   // 0 for thread 0, n past the last thread. Where t's share of those elements starts.
@@ -191,6 +193,13 @@ class Simulation {
   // (p.fx, p.fy, p.torque, p.damping_dissipated), in bond order: the order the gather summed them
   // in. A disc that some earlier thread's bonds also reach is shared: its terms wait in the
   // thread's list and the gather adds them in thread order, then bond order (the same order).
+  // Discs first .. last (first > last: none).
+  struct DiscSpan {
+    std::int32_t first = 1, last = 0;
+    bool meets(std::int32_t lo, std::int32_t hi) const { return first <= last && first <= hi && last >= lo; }
+  };
+  template <class Term>
+  static DiscSpan discSpanOf(const std::vector<Term>& terms);
   struct SharedBondTerm {
     std::int32_t disc;
     double fx, fy, torque, dissipated;  // N, N, N m, J
@@ -216,6 +225,9 @@ class Simulation {
     long first_bad = 0;  // the drift's first disc whose position is not finite (LONG_MAX: none)
     double excess = 0;   // the contacts' largest overlap beyond max_overlap_fraction, m
     double work_seconds = 0;  // the thread's work in the step without its waits, s
+    // The discs the two term lists reach, so that a thread skips a list with none of its own:
+    // reading another core's list costs its lines twice (there, and back at its next write).
+    DiscSpan bond_terms_reach, contact_terms_reach;
   };
   std::vector<ThreadScratch> thread_;
   std::vector<SharedContactTerm> joined_terms_;

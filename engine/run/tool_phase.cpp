@@ -3,8 +3,8 @@
 // discs near the tool keep their cache lines on the core that moves them; thread 0 doing them
 // all cost the thread holding the chip 2-4x more per disc in its drift and gather, its lines
 // fetched back from thread 0's core each step. Each candidate's terms are kept, and the
-// tool's sums (force, work, dissipation, contour) are added after the team in candidate
-// order: the same sums for any thread count.
+// tool's sums (force, work, dissipation, contour) are added in candidate order after the
+// force barrier, by the thread holding most candidates: the same sums for any thread count.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -31,14 +31,35 @@ void Simulation::sizeToolTerms() {
 }
 
 // Thread t's candidates: those whose disc lies in [firstDiscOf(t), firstDiscOf(t + 1)).
+void Simulation::toolCandidateChunk(int t, int threads, long& lo, long& hi) const {
+  const std::vector<std::int32_t>& cand = w_.tool.candidates;
+  const long n = static_cast<long>(cand.size());
+  const auto discAt = [&cand](long c) { return cand[c]; };  // ascending
+  lo = firstPositionOf(t, threads, n, discAt);
+  hi = std::max(lo, firstPositionOf(t + 1, threads, n, discAt));
+}
+
 void Simulation::toolChunk(int t, int threads) {
-  const ToolState& tool = w_.tool;
-  if (!tool.shape || tool.candidates.empty()) return;
-  const long n = static_cast<long>(tool.candidates.size());
-  const auto discAt = [&cand = tool.candidates](long c) { return cand[c]; };  // ascending
-  const long lo = firstPositionOf(t, threads, n, discAt);
-  const long hi = std::max(lo, firstPositionOf(t + 1, threads, n, discAt));
+  if (!w_.tool.shape || w_.tool.candidates.empty()) return;
+  long lo, hi;
+  toolCandidateChunk(t, threads, lo, hi);
   for (long ci = lo; ci < hi; ++ci) toolContact(static_cast<std::size_t>(ci));
+}
+
+// The thread with the most candidates (the first of equals) adds the tool's sums: the terms
+// it reads are mostly its own, still in its core's cache, and the others need not wait.
+int Simulation::toolSummingThread(int threads) const {
+  int best = 0;
+  long most = -1;
+  for (int t = 0; t < threads; ++t) {
+    long lo, hi;
+    toolCandidateChunk(t, threads, lo, hi);
+    if (hi - lo > most) {
+      most = hi - lo;
+      best = t;
+    }
+  }
+  return best;
 }
 
 // Candidate ci's contact with the tool: its force, torque and lever for the gather, and its
@@ -84,7 +105,8 @@ void Simulation::toolContact(std::size_t ci) {
   terms.tangential_force[ci] = ft.force;
 }
 
-// After the team: the tool's force, work, dissipation and contour, in candidate order.
+// After the force barrier, on one thread: the tool's force, work, dissipation and contour, in
+// candidate order, so the same sums for any thread count.
 void Simulation::sumToolTerms() {
   ToolState& tool = w_.tool;
   tool.force_on_tool = Vec2::Zero();
