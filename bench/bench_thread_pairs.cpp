@@ -9,9 +9,12 @@
 //   - two independent copies of the simulation at once, one thread pinned to each core: the
 //     most any split of the work over these two cores could give in that round ("copies").
 // A round's team / copies is the team's parallel efficiency on whatever the host gave; copies
-// over the mean of the cores alone is what the host gave (2 with two whole cores). Ratios are
-// taken within a round; the summary gives medians, and the team's speed-up over the rounds in
-// which the host gave two whole cores (copies >= 1.9x the mean of the cores).
+// over the mean of the cores alone is what the host gave (2 with two whole cores). Each round
+// also times a cache line passed between the two cores: the team shares lines at its chunks'
+// bounds and barriers, the copies none, and on this VM the time is 60-80 ns at some times and
+// 220-250 ns at others (where the host places our two vCPUs). Ratios are taken within a
+// round; the summary gives medians, and the team's speed-up over the rounds in which the host
+// gave two whole cores (copies >= 1.9x the mean of the cores), near ones and far ones apart.
 // The scene is warmed up first (one thread, up to 30 % of the cut, as bench_cut); the second
 // copy starts from the first's state there.
 #include <omp.h>
@@ -19,6 +22,7 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -32,6 +36,7 @@
 namespace {
 
 constexpr double kWholeCores = 1.9;  // copies over the mean of the cores alone, for "two whole cores"
+constexpr double kNearCoresNs = 150;  // a line passed between the cores faster than this: near cores
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -70,10 +75,35 @@ double copiesRate(chipdem::Simulation& a, chipdem::Simulation& b, long steps, do
   return particles * static_cast<double>(steps) * (1 / seconds[0] + 1 / seconds[1]) * 1e-6;
 }
 
+// One-way time of a cache line between core 0 and core 1, ns: two pinned threads take turns
+// to increment one atomic counter.
+double coreToCoreNs() {
+  constexpr long kPasses = 20000;
+  alignas(64) std::atomic<long> turn{0};
+  const auto play = [&turn](long first) {
+    for (long k = first; k < 2 * kPasses; k += 2) {
+      while (turn.load(std::memory_order_acquire) != k) {
+      }
+      turn.store(k + 1, std::memory_order_release);
+    }
+  };
+  std::thread other([&] {
+    pinToCore(1);
+    play(1);
+  });
+  pinToCore(0);
+  const auto t0 = std::chrono::steady_clock::now();
+  play(0);
+  other.join();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s / (2 * kPasses) * 1e9;
+}
+
 struct Round {
-  double core0, core1, team, copies;
+  double core0, core1, team, copies, line_ns;
   double mean() const { return 0.5 * (core0 + core1); }
   bool wholeCores() const { return copies >= kWholeCores * mean(); }
+  bool nearCores() const { return line_ns < kNearCoresNs; }
 };
 
 }  // namespace
@@ -109,6 +139,7 @@ int main(int argc, char** argv) {
   std::vector<Round> all_rounds;
   for (int r = 0; r < rounds; ++r) {
     Round round{};
+    round.line_ns = coreToCoreNs();
     for (int k = 0; k < 4; ++k) {
       const int run = (r + k) % 4;
       if (run == 3) {
@@ -125,29 +156,38 @@ int main(int argc, char** argv) {
     pinTo(all);
     all_rounds.push_back(round);
     std::printf("round %d: core 0 %.2f, core 1 %.2f, 2 threads %.2f, 2 copies %.2f; 2 threads / mean of cores %.3f, "
-                "copies / mean %.3f, 2 threads / copies %.3f%s\n",
+                "copies / mean %.3f, 2 threads / copies %.3f; line between the cores %.0f ns%s\n",
                 r + 1, round.core0, round.core1, round.team, round.copies, round.team / round.mean(),
-                round.copies / round.mean(), round.team / round.copies, round.wholeCores() ? "" : "  (not two whole cores)");
+                round.copies / round.mean(), round.team / round.copies, round.line_ns,
+                round.wholeCores() ? "" : "  (not two whole cores)");
   }
-  std::vector<double> vs_faster, vs_mean, capacity, efficiency, whole_vs_mean, whole_vs_faster;
+  std::vector<double> vs_faster, vs_mean, capacity, efficiency, line_ns;
+  std::vector<double> whole_vs_mean[2], whole_vs_faster[2], whole_efficiency[2];  // [near cores]
   for (const Round& q : all_rounds) {
     vs_faster.push_back(q.team / std::max(q.core0, q.core1));
     vs_mean.push_back(q.team / q.mean());
     capacity.push_back(q.copies / q.mean());
     efficiency.push_back(q.team / q.copies);
+    line_ns.push_back(q.line_ns);
     if (q.wholeCores()) {
-      whole_vs_mean.push_back(q.team / q.mean());
-      whole_vs_faster.push_back(q.team / std::max(q.core0, q.core1));
+      whole_vs_mean[q.nearCores()].push_back(q.team / q.mean());
+      whole_vs_faster[q.nearCores()].push_back(q.team / std::max(q.core0, q.core1));
+      whole_efficiency[q.nearCores()].push_back(q.team / q.copies);
     }
   }
   std::printf("medians of %d rounds: 2 threads / the faster core %.3f, / the mean of the cores %.3f; "
-              "2 copies / the mean %.3f; 2 threads / 2 copies %.3f\n",
-              rounds, median(vs_faster), median(vs_mean), median(capacity), median(efficiency));
-  if (whole_vs_mean.empty())
-    std::printf("no round had two whole cores (2 copies >= %.1fx the mean of the cores alone)\n", kWholeCores);
-  else
-    std::printf("the %zu rounds with two whole cores (2 copies >= %.1fx the mean): 2 threads / the mean of the "
-                "cores %.3f, / the faster core %.3f (medians)\n",
-                whole_vs_mean.size(), kWholeCores, median(whole_vs_mean), median(whole_vs_faster));
+              "2 copies / the mean %.3f; 2 threads / 2 copies %.3f; line between the cores %.0f ns\n",
+              rounds, median(vs_faster), median(vs_mean), median(capacity), median(efficiency), median(line_ns));
+  for (int near = 1; near >= 0; --near) {
+    const char* which = near ? "near cores (line < 150 ns)" : "far cores (line >= 150 ns)";
+    if (whole_vs_mean[near].empty()) {
+      std::printf("%s with two whole cores (2 copies >= %.1fx the mean): no round\n", which, kWholeCores);
+      continue;
+    }
+    std::printf("%s with two whole cores (2 copies >= %.1fx the mean), %zu rounds: 2 threads / the mean of the "
+                "cores %.3f, / the faster core %.3f, / 2 copies %.3f (medians)\n",
+                which, kWholeCores, whole_vs_mean[near].size(), median(whole_vs_mean[near]),
+                median(whole_vs_faster[near]), median(whole_efficiency[near]));
+  }
   return 0;
 }
