@@ -139,6 +139,45 @@ hsize_t datasetLength(hid_t parent, const std::string& name) {
   return n;
 }
 
+std::vector<std::string> linkNames(hid_t group) {
+  std::vector<std::string> names;
+  const auto add = [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+    static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+    return 0;
+  };
+  hsize_t at = 0;
+  if (H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, &at, add, &names) < 0)
+    throw IoError("HDF5: cannot list a group's members");
+  return names;
+}
+
+void copyAttributes(hid_t src, hid_t dst, const std::vector<std::string>& except) {
+  H5O_info_t info;
+  if (H5Oget_info(src, &info) < 0) throw IoError("HDF5: cannot count attributes");
+  for (hsize_t k = 0; k < info.num_attrs; ++k) {
+    Handle a(check(H5Aopen_by_idx(src, ".", H5_INDEX_NAME, H5_ITER_INC, k, H5P_DEFAULT, H5P_DEFAULT),
+                   "open attribute " + std::to_string(k)),
+             H5Aclose);
+    const ssize_t length = H5Aget_name(a, 0, nullptr);
+    std::string name(length > 0 ? length : 0, '\0');
+    H5Aget_name(a, name.size() + 1, name.data());
+    bool skip = false;
+    for (const std::string& e : except) skip = skip || e == name;
+    if (skip) continue;
+    Handle type(check(H5Aget_type(a), "read the type of attribute " + name), H5Tclose);
+    Handle space(check(H5Aget_space(a), "read the shape of attribute " + name), H5Sclose);
+    std::vector<unsigned char> bytes(H5Aget_storage_size(a));
+    check(H5Aread(a, type, bytes.data()), "read attribute", name);
+    Handle b(check(H5Acreate2(dst, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), "create attribute " + name),
+             H5Aclose);
+    check(H5Awrite(b, type, bytes.data()), "write attribute", name);
+  }
+}
+
+void copyObject(hid_t src_loc, const std::string& name, hid_t dst_loc) {
+  check(H5Ocopy(src_loc, name.c_str(), dst_loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT), "copy", name);
+}
+
 bool exists(hid_t loc, const std::string& name) {
   std::size_t pos = 0;
   while (true) {

@@ -58,6 +58,13 @@ void appendDoubles(hid_t parent, const std::string& name, const std::vector<doub
 void setLength(hid_t parent, const std::string& name, std::size_t length);
 hsize_t datasetLength(hid_t parent, const std::string& name);
 
+// Copying between files (resume): the names of a group's links, in name order; every attribute
+// of src onto dst but those named in `except` (fixed-size types, as this writer writes them);
+// an object with everything below it.
+std::vector<std::string> linkNames(hid_t group);
+void copyAttributes(hid_t src, hid_t dst, const std::vector<std::string>& except = {});
+void copyObject(hid_t src_loc, const std::string& name, hid_t dst_loc);
+
 // Reading (throw IoError naming the object).
 bool exists(hid_t loc, const std::string& name);
 double readDoubleAttribute(hid_t obj, const std::string& name);

@@ -38,58 +38,117 @@ RunWriter::RunWriter(const std::string& path) : path_(path) {
   file_ = Handle(id, H5Fclose);
 }
 
-RunWriter::RunWriter(const std::string& path, const Resume& r) : path_(path) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-  if (id < 0) throw h5::IoError("cannot open " + path + " for appending (missing, damaged or not writable)");
-  file_ = Handle(id, H5Fclose);
-  per_mm_ = 1e-3 / r.thickness_m;
-  // Check everything first: a refused resume leaves the file as it was.
-  if (storedScene() != r.resolved_toml)
-    throw SceneMismatch(path + " holds another scene than the checkpoint (copied from another run folder?)");
-  std::vector<std::pair<std::string, const char*>> series;
+namespace {
+
+std::string frameName(long k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frames/%06ld", k);
+  return name;
+}
+
+std::string sceneOf(hid_t file) {
+  Handle s(h5::check(H5Gopen2(file, "scene", H5P_DEFAULT), "open group scene"), H5Gclose);
+  return h5::readString(s, "resolved_toml");
+}
+
+// The series that grow by one value per sample: (group, dataset).
+std::vector<std::pair<std::string, std::string>> sampleSeries() {
+  std::vector<std::pair<std::string, std::string>> series;
   for (const char* name : kSampleSeries) series.emplace_back("forces", name);
   for (const char* name : kEnergySeries) series.emplace_back("energy", name);
   for (const char* name : {"time_s", "position_x_m", "position_y_m"}) series.emplace_back("tool", name);
-  for (const auto& [group, name] : series) {
-    Handle g(h5::check(H5Gopen2(file_, group.c_str(), H5P_DEFAULT), "open group " + group), H5Gclose);
+  return series;
+}
+
+// Whether `file` holds everything the checkpoint counts (its scene, samples and frames).
+void checkResumable(hid_t file, const std::string& path, const RunWriter::Resume& r) {
+  if (sceneOf(file) != r.resolved_toml)
+    throw SceneMismatch(path + " holds another scene than the checkpoint (copied from another run folder?)");
+  for (const auto& [group, name] : sampleSeries()) {
+    Handle g(h5::check(H5Gopen2(file, group.c_str(), H5P_DEFAULT), "open group " + group), H5Gclose);
     const hsize_t have = h5::datasetLength(g, name);
     if (have < static_cast<hsize_t>(r.samples))
       throw h5::IoError(path + ": /" + group + "/" + name + " holds " + std::to_string(have) +
                         " samples, the checkpoint counts " + std::to_string(r.samples));
   }
-  auto frameName = [](long k) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frames/%06ld", k);
-    return std::string(name);
-  };
   for (long k = 0; k < r.frames; ++k)
-    if (!h5::exists(file_, frameName(k)))
+    if (!h5::exists(file, frameName(k)))
       throw h5::IoError(path + ": frame " + std::to_string(k) + " written before the checkpoint is missing");
-  // Then drop what came after the checkpoint.
-  for (const char* group : {"summary", "bonds", "tool/contour"})
-    if (h5::exists(file_, group)) h5::check(H5Ldelete(file_, group, H5P_DEFAULT), "delete", group);
-  for (const auto& [group, name] : series) {
-    Handle g(h5::check(H5Gopen2(file_, group.c_str(), H5P_DEFAULT), "open group " + group), H5Gclose);
+}
+
+// What `from` held when the checkpoint was written, into the new file `to`: everything but the
+// end-of-run groups (/summary, /bonds, /tool/contour), the samples after the checkpoint's and
+// the frames after its. Only objects written before the checkpoint are read: what a kill
+// left half-written after it is never opened.
+void copyUpToCheckpoint(hid_t from, hid_t to, const RunWriter::Resume& r) {
+  {
+    Handle src_root(h5::check(H5Gopen2(from, "/", H5P_DEFAULT), "open the root group"), H5Gclose);
+    Handle dst_root(h5::check(H5Gopen2(to, "/", H5P_DEFAULT), "open the root group"), H5Gclose);
+    h5::copyAttributes(src_root, dst_root);
+  }
+  for (const std::string& name : h5::linkNames(from)) {
+    if (name == "summary" || name == "bonds" || name == "frames") continue;
+    if (name != "tool") {
+      h5::copyObject(from, name, to);
+      continue;
+    }
+    Handle src(h5::check(H5Gopen2(from, "tool", H5P_DEFAULT), "open group tool"), H5Gclose);
+    Handle dst = h5::createGroup(to, "tool");
+    h5::copyAttributes(src, dst);
+    for (const std::string& child : h5::linkNames(src))
+      if (child != "contour") h5::copyObject(src, child, dst);
+  }
+  for (const auto& [group, name] : sampleSeries()) {
+    Handle g(h5::check(H5Gopen2(to, group.c_str(), H5P_DEFAULT), "open group " + group), H5Gclose);
     h5::setLength(g, name, static_cast<std::size_t>(r.samples));
   }
-  for (long k = r.frames; h5::exists(file_, frameName(k)); ++k)
-    h5::check(H5Ldelete(file_, frameName(k).c_str(), H5P_DEFAULT), "delete", frameName(k));
+  Handle src(h5::check(H5Gopen2(from, "frames", H5P_DEFAULT), "open group frames"), H5Gclose);
+  Handle dst = h5::createGroup(to, "frames");
+  h5::copyAttributes(src, dst, {"count"});
+  writeAttribute(dst, "count", r.frames);
+  for (long k = 0; k < r.frames; ++k) h5::copyObject(from, frameName(k), to);
+}
+
+}  // namespace
+
+// The file is rebuilt beside the old one and then takes its place: a kill -9 can leave objects
+// written after the checkpoint half on disk (a frame's link without its header), which HDF5
+// can neither delete nor skip in place.
+RunWriter::RunWriter(const std::string& path, const Resume& r) : path_(path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  per_mm_ = 1e-3 / r.thickness_m;
+  const std::string rebuilt = path + ".resume.tmp";
+  {
+    const hid_t old_id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (old_id < 0) throw h5::IoError("cannot open " + path + " (missing or damaged)");
+    Handle old(old_id, H5Fclose);
+    // Check everything first: a refused resume leaves the file as it was.
+    checkResumable(old, path, r);
+    const hid_t new_id = H5Fcreate(rebuilt.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (new_id < 0) throw h5::IoError("cannot create " + rebuilt + " (is the folder writable?)");
+    Handle fresh(new_id, H5Fclose);
+    try {
+      copyUpToCheckpoint(old, fresh, r);
+      if (H5Fflush(fresh, H5F_SCOPE_GLOBAL) < 0) throw h5::IoError("cannot write " + rebuilt + " (disk full?)");
+    } catch (...) {
+      fresh.reset();
+      std::remove(rebuilt.c_str());
+      throw;
+    }
+  }
+  if (std::rename(rebuilt.c_str(), path.c_str()) != 0) {
+    std::remove(rebuilt.c_str());
+    throw h5::IoError("cannot replace " + path + " with " + rebuilt + " (is the folder writable?)");
+  }
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (id < 0) throw h5::IoError("cannot open " + path + " for appending");
+  file_ = Handle(id, H5Fclose);
   frames_ = r.frames;
   samples_ = r.samples;
   frame_times_ = r.frame_times;
-  {
-    Handle frames(h5::check(H5Gopen2(file_, "frames", H5P_DEFAULT), "open group frames"), H5Gclose);
-    H5Adelete(frames, "count");
-    writeAttribute(frames, "count", frames_);
-  }
-  flush();
 }
 
-std::string RunWriter::storedScene() const {
-  Handle s(h5::check(H5Gopen2(file_, "scene", H5P_DEFAULT), "open group scene"), H5Gclose);
-  return h5::readString(s, "resolved_toml");
-}
+std::string RunWriter::storedScene() const { return sceneOf(file_); }
 
 void RunWriter::writeStatic(const SceneRecord& scene, const CuttingSetup& setup,
                             const SceneSpec& spec) {

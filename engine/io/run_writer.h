@@ -29,10 +29,11 @@ class RunWriter {
  public:
   // Creates (or truncates) `path`; throws h5::IoError naming the path.
   explicit RunWriter(const std::string& path);
-  // Reopens an existing run.h5 to continue from a checkpoint: drops the frames from index
-  // `frames` on and the samples from index `samples` on (written after the checkpoint), and the
-  // end-of-run groups /bonds, /tool/contour and /summary. Throws h5::IoError naming the path,
-  // and SceneMismatch when the file holds another scene; both before anything is changed.
+  // Continues an existing run.h5 from a checkpoint: rebuilds it without the frames from index
+  // `frames` on and the samples from index `samples` on (written after the checkpoint), and
+  // without the end-of-run groups /bonds, /tool/contour and /summary, then reopens it. Throws
+  // h5::IoError naming the path, and SceneMismatch when the file holds another scene; both
+  // leave the file as it was.
   struct Resume {
     long frames = 0, samples = 0;
     std::vector<double> frame_times;

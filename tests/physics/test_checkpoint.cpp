@@ -4,6 +4,8 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -205,6 +207,63 @@ TEST(Checkpoint, DamagedCheckpointIsRefusedNamingTheFile) {
   // The intact one still resumes to the end.
   fs::copy_file(saved, path);
   EXPECT_EQ(runCut(scene, opt).summary.status, RunStatus::Completed);
+}
+
+// kill -9 while a frame after the checkpoint was being written can leave its link in /frames
+// but its object header never written: HDF5 can neither open nor delete that frame. The
+// resume must still go through, and keep every frame written before the checkpoint.
+TEST(Checkpoint, FrameHalfWrittenAfterTheCheckpointDoesNotStopTheResume) {
+  SceneSources src;
+  src.preset = "preview";
+  src.overrides = {"cut.cut_length_mm=0.05", "output.checkpoint_interval_us=1", "output.frame_interval_us=0.1"};
+  const SceneSpec scene = loadScene(src);
+  const RunOptions opt = interrupted(scene, "ckpt_half_frame", 1500);
+  const fs::path run = fs::path(opt.out_dir) / "run.h5";
+  std::vector<std::vector<std::array<double, 2>>> before;
+  {
+    io::RunReader r(run.string());
+    ASSERT_GE(r.frameCount(), 2) << "the test needs frames before the checkpoint";
+    for (int k = 0; k < r.frameCount(); ++k) before.push_back(r.readFrame(k).position_m);
+  }
+  // A frame after the checkpoint's (a copy of the last), with its object header overwritten.
+  const auto frameName = [](std::size_t k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frames/%06zu", k);
+    return std::string(name);
+  };
+  const std::string late = frameName(before.size());
+  haddr_t header = HADDR_UNDEF;
+  {
+    const hid_t f = H5Fopen(run.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    ASSERT_GE(H5Ocopy(f, frameName(before.size() - 1).c_str(), f, late.c_str(), H5P_DEFAULT, H5P_DEFAULT), 0);
+    H5O_info_t info;
+    ASSERT_GE(H5Oget_info_by_name(f, late.c_str(), &info, H5P_DEFAULT), 0);
+    header = info.addr;
+    H5Fclose(f);
+  }
+  {
+    std::fstream f(run, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(header));
+    const std::vector<char> junk(64, '\x5a');
+    f.write(junk.data(), static_cast<std::streamsize>(junk.size()));
+  }
+  // The damage is what it should be: HDF5 cannot delete that frame in place.
+  {
+    const fs::path probe = fs::path(opt.out_dir) / "probe.h5";
+    fs::copy_file(run, probe, fs::copy_options::overwrite_existing);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    const hid_t f = H5Fopen(probe.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    EXPECT_LT(H5Ldelete(f, late.c_str(), H5P_DEFAULT), 0) << "the damaged frame could be deleted in place";
+    H5Fclose(f);
+  }
+  const RunOutcome resumed = runCut(scene, opt);
+  ASSERT_EQ(resumed.summary.status, RunStatus::Completed) << resumed.summary.message;
+  io::RunReader r(run.string());
+  ASSERT_GT(r.frameCount(), static_cast<int>(before.size()));
+  for (std::size_t k = 0; k < before.size(); ++k) EXPECT_EQ(r.readFrame(static_cast<int>(k)).position_m, before[k]) << k;
+  EXPECT_FALSE(fs::exists(fs::path(opt.out_dir) / "run.h5.resume.tmp"));
 }
 
 // Rewrites a string attribute of the root of an HDF5 file.
