@@ -2,7 +2,8 @@
 // Where the team splits the bonds (and with them the pairs) between its threads. The force
 // phase's threads meet at a barrier, so the slowest sets the pace: an equal count of bonds is
 // not an equal load (thread 0 also has the tool, contacts crowd in the chip, one core of a
-// shared machine may run slower). After each step the split moves toward equal times, from
+// shared machine may run slower). After each step the split moves toward equal times (of the
+// forces and early gather: Simulation::forcesInRegion), from
 // each thread's measured rate. Any split gives the same sums (each disc's terms are added in
 // bond order, then pair order, whoever adds them), so this changes only the speed.
 #include <vector>

@@ -231,9 +231,7 @@ void Simulation::beginStep(StepShared& shared) {
 // The step's parallel part, on every thread of the team.
 void Simulation::stepInTeam(int t, int threads, StepShared& shared) {
   if (t == 0) shared.team = threads;
-  const double drift_start = threads > 1 ? omp_get_wtime() : 0.0;
   driftChunk(t, threads);
-  if (threads > 1) thread_[t].work_seconds = omp_get_wtime() - drift_start;
   team_barrier_.wait(threads);
   const long bad = firstBadDisc(threads);
   if (bad >= 0) {
@@ -302,6 +300,12 @@ void Simulation::forcesInRegion(int t, int threads, bool kick) {
   ThreadScratch& own = thread_[t];
   own.bond_terms_reach = discSpanOf(own.shared_bonds);
   own.contact_terms_reach = discSpanOf(own.shared_contacts);
+  // The discs no other thread adds terms to are complete already: gather them before the
+  // barrier, while the other threads finish their forces.
+  long lo, hi;
+  discChunkOf(t, threads, lo, hi);
+  const long early = earlyGatherStart(t, threads, lo, hi);
+  gatherAndKickRange(early, hi, kick);
   const double forces_end = threads > 1 ? omp_get_wtime() : 0.0;
   team_barrier_.wait(threads);
   bool broke = false;  // the same answer on every thread: the team takes the same branch
@@ -310,11 +314,12 @@ void Simulation::forcesInRegion(int t, int threads, bool kick) {
     if (t == 0) addBrokenBondPairs();  // a pair whose bond broke just now touches in this very step
     team_barrier_.wait(threads);
   }
-  const double gather_start = threads > 1 ? omp_get_wtime() : 0.0;
   if (t == toolSummingThread(threads)) sumToolTerms();
-  gatherAndKickChunk(t, threads, kick);
-  // The thread's work in the step, without its waits at the barriers (the drift's is in already).
-  if (threads > 1) thread_[t].work_seconds += (forces_end - start) + (omp_get_wtime() - gather_start);
+  gatherAndKickRange(lo, early, kick);
+  // What the balancer evens out: the work between the drift barrier and the force barrier.
+  // Balanced on the whole step instead, the chip's thread (its drift and its boundary discs'
+  // gather are longer) got fewer bonds and waited at the force barrier: 2 % slower (in turn).
+  if (threads > 1) thread_[t].work_seconds = forces_end - start;
 }
 
 namespace {
@@ -372,7 +377,7 @@ void Simulation::discChunkOf(int t, int threads, long& lo, long& hi) const {
   hi = firstPositionOf(t + 1, threads, n, discAt);
 }
 
-// After a step of a team: the split moves toward equal times for the whole step.
+// After a step of a team: the split moves toward equal times of the threads' forces and early gather.
 void Simulation::updateBalancer(int team) {
   if (team < 2) return;
   seconds_by_thread_.resize(team);
@@ -572,6 +577,7 @@ void Simulation::rebuildGatherIndex() {
   }
   c.has_cracks = std::any_of(c.bond.begin(), c.bond.end(), [](std::int32_t b) { return b >= 0; });
   buildActivePairs(w_, active_);
+  rebuildReaches();
 }
 
 void Simulation::rebuildToolCandidates() {
@@ -683,24 +689,24 @@ void Simulation::finishForces() {
   overlap_excess_ = excess;
 }
 
-void Simulation::gatherAndKickChunk(int t, int threads, bool kick) {
+// The gather and second half kick of the awake discs at positions [lo, hi).
+void Simulation::gatherAndKickRange(long lo, long hi, bool kick) {
+  if (lo >= hi) return;
   // Compiled twice: without sleeping discs the loop has no test for them.
   if (disc_stress_) {
-    if (active_.all) gatherAndKickLoop<false, true>(t, threads, kick);
-    else gatherAndKickLoop<true, true>(t, threads, kick);
+    if (active_.all) gatherAndKickLoop<false, true>(lo, hi, kick);
+    else gatherAndKickLoop<true, true>(lo, hi, kick);
   } else {
-    if (active_.all) gatherAndKickLoop<false, false>(t, threads, kick);
-    else gatherAndKickLoop<true, false>(t, threads, kick);
+    if (active_.all) gatherAndKickLoop<false, false>(lo, hi, kick);
+    else gatherAndKickLoop<true, false>(lo, hi, kick);
   }
 }
 
 template <bool partial, bool kStress>
-void Simulation::gatherAndKickLoop(int t, int threads, bool kick) {
+void Simulation::gatherAndKickLoop(long lo, long hi, bool kick) {
   ParticleArrays& p = w_.particles;
   const ToolState& tool = w_.tool;
   const double dt = params_.time_step, damping = params_.global_damping, half = 0.5 * dt;
-  long lo, hi;
-  discChunkOf(t, threads, lo, hi);
   // The tool's candidates are ascending: walk them beside the chunk's discs.
   const std::vector<std::int32_t>& cand = tool.candidates;
   std::size_t next_cand =

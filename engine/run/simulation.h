@@ -151,9 +151,11 @@ class Simulation {
   struct SharedContactTerm;
   template <bool kCracks, bool kPartial, bool kStress, class PairAt, class Owns>
   double contactLoop(long lo, long hi, PairAt pair, Owns owns, std::vector<SharedContactTerm>& deferred);
-  void gatherAndKickChunk(int t, int threads, bool kick);
+  void gatherAndKickRange(long lo, long hi, bool kick);  // awake positions
   template <bool partial, bool kStress>
-  void gatherAndKickLoop(int t, int threads, bool kick);
+  void gatherAndKickLoop(long lo, long hi, bool kick);
+  long earlyGatherStart(int t, int threads, long lo, long hi) const;
+  void rebuildReaches();
   void kickChunk(long lo, long hi);
   void forcesInRegion(int t, int threads, bool kick);
   void finishForces();
@@ -224,7 +226,7 @@ class Simulation {
     double disp_sq = 0;  // the drift's largest displacement since the list build, squared, m^2
     long first_bad = 0;  // the drift's first disc whose position is not finite (LONG_MAX: none)
     double excess = 0;   // the contacts' largest overlap beyond max_overlap_fraction, m
-    double work_seconds = 0;  // the thread's work in the step without its waits, s
+    double work_seconds = 0;  // the thread's forces and early gather in the step, s (the balancer's)
     // The discs the two term lists reach, so that a thread skips a list with none of its own:
     // reading another core's list costs its lines twice (there, and back at its next write).
     DiscSpan bond_terms_reach, contact_terms_reach;
@@ -243,6 +245,9 @@ class Simulation {
     std::vector<double> normal_force, tangential_force;  // N
   } tool_terms_;
   std::vector<std::int32_t> index_fill_;  // scratch of rebuildGatherIndex
+  // The largest disc j of the bonds (pairs) up to each one, in list order: how far into the
+  // later threads' discs the earlier threads' terms reach (early_gather.cpp).
+  std::vector<std::int32_t> bond_reach_, pair_reach_;
   std::vector<CandidatePair> added_;      // scratch of addBrokenBondPairs
   double overlap_excess_ = 0;  // of the last step, m
   // Energy accounts not held per particle.
