@@ -305,7 +305,7 @@ void Simulation::forcesInRegion(int t, int threads, bool kick) {
   long lo, hi;
   discChunkOf(t, threads, lo, hi);
   const long early = earlyGatherStart(t, threads, lo, hi);
-  gatherAndKickRange(early, hi, kick);
+  gatherAndKickRange(early, hi, kick, false);  // they have no waiting terms (early_gather.cpp)
   const double forces_end = threads > 1 ? omp_get_wtime() : 0.0;
   team_barrier_.wait(threads);
   bool broke = false;  // the same answer on every thread: the team takes the same branch
@@ -315,7 +315,7 @@ void Simulation::forcesInRegion(int t, int threads, bool kick) {
     team_barrier_.wait(threads);
   }
   if (t == toolSummingThread(threads)) sumToolTerms();
-  gatherAndKickRange(lo, early, kick);
+  gatherAndKickRange(lo, early, kick, true);
   // What the balancer evens out: the work between the drift barrier and the force barrier.
   // Balanced on the whole step instead, the chip's thread (its drift and its boundary discs'
   // gather are longer) got fewer bonds and waited at the force barrier: 2 % slower (in turn).
@@ -689,9 +689,12 @@ void Simulation::finishForces() {
   overlap_excess_ = excess;
 }
 
-// The gather and second half kick of the awake discs at positions [lo, hi).
-void Simulation::gatherAndKickRange(long lo, long hi, bool kick) {
+// The gather and second half kick of the awake discs at positions [lo, hi), with the terms that
+// waited in the threads' lists when `waiting_terms` (after the force barrier only: before it,
+// the other threads are still writing theirs).
+void Simulation::gatherAndKickRange(long lo, long hi, bool kick, bool waiting_terms) {
   if (lo >= hi) return;
+  if (waiting_terms) addDeferredTerms(lo, hi);
   // Compiled twice: without sleeping discs the loop has no test for them.
   if (disc_stress_) {
     if (active_.all) gatherAndKickLoop<false, true>(lo, hi, kick);
@@ -711,7 +714,6 @@ void Simulation::gatherAndKickLoop(long lo, long hi, bool kick) {
   const std::vector<std::int32_t>& cand = tool.candidates;
   std::size_t next_cand =
       lo < hi ? std::lower_bound(cand.begin(), cand.end(), activeParticle(lo)) - cand.begin() : cand.size();
-  addDeferredTerms(lo, hi);
   if (!kStress && damping <= 0) {
     // The sums are complete but for the tool's force on its few discs: add it, then kick.
     for (; next_cand < cand.size() && cand[next_cand] <= activeParticle(hi - 1); ++next_cand) {

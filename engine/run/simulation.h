@@ -151,7 +151,7 @@ class Simulation {
   struct SharedContactTerm;
   template <bool kCracks, bool kPartial, bool kStress, class PairAt, class Owns>
   double contactLoop(long lo, long hi, PairAt pair, Owns owns, std::vector<SharedContactTerm>& deferred);
-  void gatherAndKickRange(long lo, long hi, bool kick);  // awake positions
+  void gatherAndKickRange(long lo, long hi, bool kick, bool waiting_terms);  // awake positions
   template <bool partial, bool kStress>
   void gatherAndKickLoop(long lo, long hi, bool kick);
   long earlyGatherStart(int t, int threads, long lo, long hi) const;
