@@ -78,8 +78,9 @@ void checkResumable(hid_t file, const std::string& path, const RunWriter::Resume
 
 // What `from` held when the checkpoint was written, into the new file `to`: everything but the
 // end-of-run groups (/summary, /bonds, /tool/contour), the samples after the checkpoint's and
-// the frames after its. Only objects written before the checkpoint are read: what a kill
-// left half-written after it is never opened.
+// the frames after its. The frames and groups written after the checkpoint are never opened;
+// the series are copied whole and then cut to the checkpoint's length (a series damaged past
+// that point still refuses the resume, naming run.h5).
 void copyUpToCheckpoint(hid_t from, hid_t to, const RunWriter::Resume& r) {
   {
     Handle src_root(h5::check(H5Gopen2(from, "/", H5P_DEFAULT), "open the root group"), H5Gclose);
@@ -257,9 +258,7 @@ void RunWriter::writeFrame(const World& w, double time_s, long step, double cut_
                            double F_c, double F_t) {
   const ParticleArrays& p = w.particles;
   const std::size_t n = p.size();
-  char name[32];
-  std::snprintf(name, sizeof name, "frames/%06ld", frames_);
-  Handle g = h5::createGroup(file_, name);
+  Handle g = h5::createGroup(file_, frameName(frames_));
   writeAttribute(g, "time_s", time_s);
   writeAttribute(g, "step", step);
   writeAttribute(g, "cut_length_m", cut_length_m);
