@@ -1,6 +1,8 @@
 // Two threads against one on the default cutting scene, in turn within one process, with a
 // control for what the machine gives two threads.
-//   ./build/bench/chipdem_bench_thread_pairs [rounds = 8] [steps per batch = 5000]
+//   ./build/bench/chipdem_bench_thread_pairs [rounds = 8] [steps per batch = 5000] [preset = default]
+// (preset: the default scene's resolution preset, "preview" | "default" | "fine": 14 / 7 / 3.5 um
+// discs: 1,644 of them at "default", 6,773 at "fine".)
 // A shared virtual machine's cores are not always two: at times the host runs both of ours on
 // one hardware thread (two independent threads then each run at half speed), and one core is
 // often slower than the other. So each round runs, in a rotating order, four batches:
@@ -26,6 +28,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -111,13 +114,20 @@ struct Round {
 int main(int argc, char** argv) {
   const int rounds = argc > 1 ? std::atoi(argv[1]) : 8;
   const long batch = argc > 2 ? std::atol(argv[2]) : 5000;
+  const std::string preset = argc > 3 ? argv[3] : "default";
   if (rounds < 1 || batch < 1 || omp_get_num_procs() < 2) {
-    std::fprintf(stderr, "usage: %s [rounds >= 1] [steps per batch >= 1], on a machine of 2 or more cores\n", argv[0]);
+    std::fprintf(stderr, "usage: %s [rounds >= 1] [steps per batch >= 1] [preview | default | fine], on a machine of 2 or more cores\n", argv[0]);
     return 2;
   }
   chipdem::SceneSources sources;
-  sources.preset = "default";
-  const chipdem::SceneSpec scene = chipdem::loadScene(sources);
+  sources.preset = preset;
+  chipdem::SceneSpec scene;
+  try {
+    scene = chipdem::loadScene(sources);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
   chipdem::CuttingSetup setup = chipdem::buildCuttingSetup(scene);
   chipdem::Simulation sim(setup.world, setup.params);
   cpu_set_t all;

@@ -243,16 +243,7 @@ void Simulation::stepInTeam(int t, int threads, StepShared& shared) {
   }
   const double disp_sq = maxDisplacementSq(threads, shared.sleeping_disp_sq);
   const ListUpdate update = listUpdateNeeded(disp_sq, shared.tool_at_candidates);
-  if (update.pairs || update.tool) {
-    if (t == 0) {
-      try {
-        updateNeighbourLists(update);
-      } catch (...) {
-        shared.failure = std::current_exception();
-      }
-    }
-    team_barrier_.wait(threads);  // every thread sees the new lists and the failure
-  }
+  if (update.pairs || update.tool) rebuildListsInTeam(t, threads, update, shared);
   if (t == 0) addExternalWork();  // reads velocities, which the gather changes after a barrier
   if (!shared.failure) forcesInRegion(t, threads, true);
 }
@@ -436,14 +427,6 @@ Simulation::ListUpdate Simulation::listUpdateNeeded(double max_disp_sq, const Ve
   return {particles_moved, particles_moved || tool_moved};
 }
 
-void Simulation::updateNeighbourLists(ListUpdate update) {
-  if (update.pairs) {
-    takeOutDiscsOutside();
-    rebuildPairs();
-  }
-  if (update.tool) rebuildToolCandidates();
-}
-
 double Simulation::pairDashpot(std::int32_t a, std::int32_t b, std::int32_t bond) const {
   return Normal::dashpot(pairReducedMass(w_.particles.mass[a], w_.particles.mass[b]), w_.contactLawFor(bond));
 }
@@ -458,48 +441,6 @@ std::int32_t Simulation::bondBetween(std::int32_t a, std::int32_t b) const {
     found = bond;
   }
   return found;
-}
-
-void Simulation::rebuildPairs() {
-  const ParticleArrays& p = w_.particles;
-  PairList& old = w_.pairs;
-  // Peak memory: only the old list's pairs and springs are needed from here on, and the
-  // finder's list goes once copied.
-  old.releaseOutputs();
-  PairList next;
-  {
-    // Bonded pairs never touch: they join the list when their bond breaks. Discs gone through
-    // the outflow boundary touch nothing.
-    const auto found = findPairsLinkedCell(p.x, p.y, p.radius, params_.skin, [this, &p](std::int32_t a, std::int32_t b) {
-      if (p.asleep[a] == kLeftDomain || p.asleep[b] == kLeftDomain) return false;
-      const std::int32_t bond = bondBetween(a, b);
-      return bond < 0 || w_.bonds.broken[bond];
-    });
-    next.i.resize(found.size());
-    next.j.resize(found.size());
-    for (std::size_t k = 0; k < found.size(); ++k) {
-      next.i[k] = found[k].i;
-      next.j[k] = found[k].j;
-    }
-  }
-  next.bond.resize(next.size());
-  next.spring.assign(next.size(), 0.0);
-  std::size_t o = 0;
-  for (std::size_t k = 0; k < next.size(); ++k) {
-    const auto a = next.i[k], b = next.j[k];
-    while (o < old.size() && (old.i[o] < a || (old.i[o] == a && old.j[o] < b))) ++o;
-    if (o < old.size() && old.i[o] == a && old.j[o] == b) next.spring[k] = old.spring[o];
-    next.bond[k] = bondBetween(a, b);
-  }
-  next.dashpot.resize(next.size());
-  for (std::size_t k = 0; k < next.size(); ++k) next.dashpot[k] = pairDashpot(next.i[k], next.j[k], next.bond[k]);
-  w_.pairs = std::move(next);
-  x_at_build_ = p.x;
-  y_at_build_ = p.y;
-  w_.pairs.resizeOutputs(disc_stress_);  // rewritten by every contact phase
-  rebuildGatherIndex();
-  sleeping_max_disp_sq_ = 0;
-  ++list_builds_;
 }
 
 // The pairs of the bonds broken in this step join the list where the last list build would

@@ -112,7 +112,6 @@ class Simulation {
     bool pairs, tool;
   };
   ListUpdate listUpdateNeeded(double max_disp_sq, const Vec2& tool_at_candidates) const;
-  void updateNeighbourLists(ListUpdate update);
   void addExternalWork();
   void bondChunk(int t, int threads);
   template <bool kMayShare, bool kPartial, bool kStress>
@@ -167,6 +166,13 @@ class Simulation {
 
   long takeOutDiscsOutside();  // the outflow boundary without the rebuild that must follow
   void rebuildPairs();
+  // The rebuild's parts (engine/run/pair_rebuild.cpp).
+  struct PairRebuildPart;
+  void rebuildListsInTeam(int t, int threads, ListUpdate update, StepShared& shared);
+  void pairSearchRange(int t, int threads, long& lo, long& hi) const;
+  void beginPairRebuild();
+  void findPairsOfDiscs(PairRebuildPart& part, long lo, long hi) const;
+  void finishPairRebuild(int threads);
   void rebuildToolCandidates();
   void rebuildGatherIndex();
   void addBrokenBondPairs();
@@ -218,6 +224,14 @@ class Simulation {
   };
   // What each thread of the team writes in a step, a cache line apart from the next thread's:
   // two cores writing into one line pass it back and forth at each write.
+  // One thread's part of a contact-list rebuild: the pairs of its discs, in (i, j) order.
+  struct PairRebuildPart {
+    std::vector<CandidatePair> found;
+    std::vector<std::int32_t> neighbours;  // the grid query's scratch
+    std::vector<std::int32_t> bond;
+    std::vector<double> spring, dashpot;
+    std::exception_ptr failure;
+  };
   struct alignas(64) ThreadScratch {
     std::vector<BreakRecord> broken;
     std::vector<double> softened;  // J dissipated by damage growth, by bond
@@ -230,6 +244,7 @@ class Simulation {
     // The discs the two term lists reach, so that a thread skips a list with none of its own:
     // reading another core's list costs its lines twice (there, and back at its next write).
     DiscSpan bond_terms_reach, contact_terms_reach;
+    PairRebuildPart pair_part;
   };
   std::vector<ThreadScratch> thread_;
   std::vector<SharedContactTerm> joined_terms_;
@@ -245,6 +260,7 @@ class Simulation {
     std::vector<double> normal_force, tangential_force;  // N
   } tool_terms_;
   std::vector<std::int32_t> index_fill_;  // scratch of rebuildGatherIndex
+  CellGrid pair_grid_;                    // the rebuild's cells, read by every thread
   // The largest disc j of the bonds (pairs) up to each one, in list order: how far into the
   // later threads' discs the earlier threads' terms reach (early_gather.cpp).
   std::vector<std::int32_t> bond_reach_, pair_reach_;
