@@ -71,5 +71,26 @@ TEST(LinkedCell, FilterDropsExactlyThePairsItRejects) {
   }
 }
 
+TEST(LinkedCell, RangesOfOneGridJoinedInOrderGiveTheWholeSearch) {
+  // A team's threads each search their own range of particles in one grid (the contact list's
+  // rebuild): joined in range order, any split must give the brute-force list.
+  const Packing p = randomPacking(1500, 1e-3, 3e-6, 1e-5, 6);
+  const auto brute = findPairsBruteForce(p.x, p.y, p.r, 2e-6);
+  CellGrid grid;
+  grid.build(p.x, p.y, p.r, 2e-6);
+  const auto all = [](std::int32_t, std::int32_t) { return true; };
+  const std::vector<std::vector<long>> splits = {{0, 1500}, {0, 750, 1500}, {0, 1, 999, 1000, 1500}, {0, 0, 1500, 1500}};
+  for (const auto& bounds : splits) {
+    std::vector<CandidatePair> joined;
+    std::vector<std::int32_t> scratch;
+    for (std::size_t k = 0; k + 1 < bounds.size(); ++k) grid.appendPairs(bounds[k], bounds[k + 1], all, joined, scratch);
+    ASSERT_EQ(joined.size(), brute.size()) << bounds.size() - 1 << " ranges";
+    for (std::size_t k = 0; k < brute.size(); ++k) {
+      EXPECT_EQ(joined[k].i, brute[k].i);
+      EXPECT_EQ(joined[k].j, brute[k].j);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace chipdem
