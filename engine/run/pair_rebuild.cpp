@@ -109,6 +109,7 @@ void Simulation::finishPairRebuild(int threads) {
     if (thread_[t].pair_part.failure) std::rethrow_exception(thread_[t].pair_part.failure);
   std::size_t total = 0;
   for (int t = 0; t < threads; ++t) total += thread_[t].pair_part.found.size();
+  w_.pairs = PairList{};  // peak memory: the parts hold the old springs now
   PairList next;
   next.i.reserve(total);
   next.j.reserve(total);
