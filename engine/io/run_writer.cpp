@@ -40,11 +40,13 @@ RunWriter::RunWriter(const std::string& path) : path_(path) {
 
 namespace {
 
-std::string frameName(long k) {
-  char name[32];
-  std::snprintf(name, sizeof name, "frames/%06ld", k);
-  return name;
+std::string frameNumber(long k) {
+  char digits[24];
+  std::snprintf(digits, sizeof digits, "%06ld", k);
+  return digits;
 }
+
+std::string frameName(long k) { return "frames/" + frameNumber(k); }
 
 std::string sceneOf(hid_t file) {
   Handle s(h5::check(H5Gopen2(file, "scene", H5P_DEFAULT), "open group scene"), H5Gclose);
@@ -385,8 +387,7 @@ void writeXdmf(const std::string& xdmf_path, const std::string& h5_name, long n,
     x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
       << "  <Grid Name=\"frames\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
     for (std::size_t k = 0; k < times.size(); ++k) {
-      char frame[16];
-      std::snprintf(frame, sizeof frame, "%06zu", k);
+      const std::string frame = frameNumber(static_cast<long>(k));
       const std::string base = h5_name + ":/frames/" + frame + "/";
       auto item = [&](const char* ds, int cols, const char* prec, const char* type = "Float") {
         std::ostringstream s;
