@@ -48,7 +48,9 @@ void Simulation::rebuildListsInTeam(int t, int threads, ListUpdate update, StepS
     team_barrier_.wait(threads);
     onThreadZero([&] { finishPairRebuild(threads); });
   }
-  if (update.tool) onThreadZero([&] { rebuildToolCandidates(); });
+  onThreadZero([&] {
+    if (update.tool && !shared.failure) rebuildToolCandidates();  // only thread 0 writes `failure` here
+  });
   team_barrier_.wait(threads);  // every thread sees the new lists and the failure
 }
 
