@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/run/diagnostics.h"
+#include "engine/run/parallel.h"
 #include "engine/run/simulation.h"
 
 namespace chipdem {
@@ -96,6 +97,52 @@ TEST(GranularThreads, OneTwoAndThreeThreadsGiveBitIdenticalDiscsAndAccounts) {
   }
   EXPECT_GT(one.final.damping_dissipated, 0);
   EXPECT_GT(one.final.friction_dissipated, 0);
+}
+
+// The packing with rows 40 .. rows-1 on top, at rest and just apart (their pairs are listed,
+// none touches): they fall asleep while the 40 rows below stay awake.
+World packingWithRestingTop(int rows) {
+  World w = packing();
+  const double a = 2 * kRadius * 0.999, row = a * std::sqrt(3.0) / 2, apart = 2 * kRadius * 1.001;
+  for (int r = 40; r < rows; ++r)
+    for (int c = 0; c < 40; ++c)
+      w.particles.add((c + 0.5 * (r % 2)) * apart, 39 * row + (r - 39) * apart, kRadius, kDensity, kThickness,
+                      ParticleKind::Fibre);
+  w.finaliseBonds();
+  return w;
+}
+
+// With part of the packing asleep, a team's contact-list rebuild splits all discs, not the
+// awake ones, between its threads (engine/run/pair_rebuild.cpp): the list, and so every disc,
+// must be one thread's. A small skin rebuilds the list every few steps.
+TEST(GranularThreads, TeamRebuildsWithSleepingDiscsGiveTheOneThreadResult) {
+  World a = packingWithRestingTop(60), b = a;
+  SimulationParams params = packingParams(2e-7);
+  params.skin = 3e-6;
+  params.sleep.enabled = true;
+  params.sleep.speed_threshold = 1e-3;
+  params.sleep.wake_distance = 6 * kRadius;  // at least two interaction ranges (sleep.h)
+  omp_set_num_threads(1);
+  Simulation one(a, params);
+  omp_set_num_threads(2);
+  Simulation two(b, params);
+  const long n = static_cast<long>(a.particles.size());
+  long team_steps_with_sleepers = 0;
+  for (int s = 0; s < 200; ++s) {
+    omp_set_num_threads(1);
+    one.step();
+    omp_set_num_threads(2);
+    const long awake_before = two.activeParticleSteps();
+    two.step();
+    const long awake = two.activeParticleSteps() - awake_before;
+    if (awake >= kParallelMinParticles && awake < n) ++team_steps_with_sleepers;
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_GT(team_steps_with_sleepers, 100) << "steps run by a team with some discs asleep";
+  EXPECT_GT(two.neighbourListBuilds(), 5);
+  EXPECT_EQ(one.neighbourListBuilds(), two.neighbourListBuilds());
+  expectSameDiscs(a, b);
+  EXPECT_EQ(a.particles.asleep, b.particles.asleep);
 }
 
 TEST(GranularThreads, TheDissipatedEnergyIsWhatTheDiscsLose) {
