@@ -67,7 +67,6 @@ std::vector<CandidatePair> findPairsLinkedCell(const std::vector<double>& x,
                                                const std::vector<double>& radius,
                                                double cutoff_extra, const PairFilter& keep) {
   std::vector<CandidatePair> pairs;
-  if (x.size() < 2) return pairs;
   CellGrid grid;
   grid.build(x, y, radius, cutoff_extra);
   std::vector<std::int32_t> scratch;

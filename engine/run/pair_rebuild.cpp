@@ -80,16 +80,14 @@ void Simulation::findPairsOfDiscs(PairRebuildPart& part, long lo, long hi) const
   const PairList& old = w_.pairs;
   part.found.clear();
   part.failure = nullptr;
-  if (p.size() >= 2) {
-    // Bonded pairs never touch: they join the list when their bond breaks. Discs gone through
-    // the outflow boundary touch nothing.
-    const auto keep = [this, &p](std::int32_t a, std::int32_t b) {
-      if (p.asleep[a] == kLeftDomain || p.asleep[b] == kLeftDomain) return false;
-      const std::int32_t bond = bondBetween(a, b);
-      return bond < 0 || w_.bonds.broken[bond];
-    };
-    pair_grid_.appendPairs(lo, hi, keep, part.found, part.neighbours);
-  }
+  // Bonded pairs never touch: they join the list when their bond breaks. Discs gone through
+  // the outflow boundary touch nothing.
+  const auto keep = [this, &p](std::int32_t a, std::int32_t b) {
+    if (p.asleep[a] == kLeftDomain || p.asleep[b] == kLeftDomain) return false;
+    const std::int32_t bond = bondBetween(a, b);
+    return bond < 0 || w_.bonds.broken[bond];
+  };
+  pair_grid_.appendPairs(lo, hi, keep, part.found, part.neighbours);
   const std::size_t m = part.found.size();
   part.bond.resize(m);
   part.spring.resize(m);

@@ -222,8 +222,6 @@ class Simulation {
     double fx, fy, torque, dissipated, friction;  // N, N, N m, J (damping), J (friction)
     double stress_transverse, stress_shear;       // N m: the contact's term of the disc stress
   };
-  // What each thread of the team writes in a step, a cache line apart from the next thread's:
-  // two cores writing into one line pass it back and forth at each write.
   // One thread's part of a contact-list rebuild: the pairs of its discs, in (i, j) order.
   struct PairRebuildPart {
     std::vector<CandidatePair> found;
@@ -232,6 +230,8 @@ class Simulation {
     std::vector<double> spring, dashpot;
     std::exception_ptr failure;
   };
+  // What each thread of the team writes in a step, a cache line apart from the next thread's:
+  // two cores writing into one line pass it back and forth at each write.
   struct alignas(64) ThreadScratch {
     std::vector<BreakRecord> broken;
     std::vector<double> softened;  // J dissipated by damage growth, by bond
