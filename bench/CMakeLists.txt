@@ -11,6 +11,10 @@ target_link_libraries(chipdem_bench_scaling PRIVATE engine OpenMP::OpenMP_CXX)
 add_executable(chipdem_bench_thread_pairs bench_thread_pairs.cpp)
 target_link_libraries(chipdem_bench_thread_pairs PRIVATE engine OpenMP::OpenMP_CXX)
 
+# The memory bandwidth by working-set size: the limit the step's traffic is compared with.
+add_executable(chipdem_bench_bandwidth bench_bandwidth.cpp)
+target_link_libraries(chipdem_bench_bandwidth PRIVATE OpenMP::OpenMP_CXX)
+
 # Benchmarks (Google Benchmark, only when found).
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)

@@ -17,6 +17,15 @@
 #include "engine/scene/number_format.h"
 #include "engine/scene/scene_loader.h"
 
+// Under valgrind --tool=callgrind --instr-atstart=no only the timed steps are simulated: the
+// step's cache misses (and so its memory traffic) without the setup's (docs/performance.md).
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#else
+#define CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_STOP_INSTRUMENTATION
+#endif
+
 namespace {
 
 double peakResidentBytes() {
@@ -62,7 +71,9 @@ int main(int argc, char** argv) {
   Simulation sim(setup.world, setup.params);
   for (int k = 0; k < 50; ++k) sim.step();  // settle the first contact and list builds
   const auto t0 = std::chrono::steady_clock::now();
+  CALLGRIND_START_INSTRUMENTATION;
   sim.advance(steps, [] { return true; });  // one team, as chipdem run has it
+  CALLGRIND_STOP_INSTRUMENTATION;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double n = static_cast<double>(setup.world.particles.size());
   std::printf("particles %.0f bonds %zu threads %d steps %ld: %.1f ns/particle-step, %.2f M particle-steps/s, "
