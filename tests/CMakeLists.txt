@@ -21,6 +21,12 @@ if(CHIPDEM_BUILD_RENDER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studies/CMakeList
   add_subdirectory(studies)
 endif()
 
+# bench/performance-report's table from a kept sample of the benchmarks' outputs.
+add_test(NAME bench.performance_report
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/performance_report.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/bench-performance-report)
+set_tests_properties(bench.performance_report PROPERTIES TIMEOUT 60 LABELS bench)
+
 # Fuzzing the scene parser and --set (libFuzzer from clang; bounded time). Found inputs that
 # broke something are kept in tests/fuzz/corpus/scene/ and replayed on every run.
 find_program(CHIPDEM_CLANGXX clang++)

@@ -1,0 +1,52 @@
+# bench/performance-report's table from kept benchmark outputs (--from): the figures it reads
+# out of each benchmark's text, the goals it judges met, and its rows when outputs are missing
+# or LAMMPS gives other physics. The sample is a real run of the whole report (session 9).
+# $1: the source tree, $2: a scratch folder.
+SOURCE=$1
+# The CLI tests' helpers (fail, finish) and scratch folder; no chipdem binary is needed here.
+source "$SOURCE/tests/cli/common.sh" "" "$2"
+report() { bash "$SOURCE/bench/performance-report" --from "$1" > "$WORK/table.md" 2> "$WORK/err.txt"; }
+has() {  # PATTERN DESCRIPTION: a fixed string the table must hold
+  grep -qF -- "$1" "$WORK/table.md" || fail "$2: the table lacks '$1':"$'\n'"$(cat "$WORK/table.md" "$WORK/err.txt")"
+}
+
+sample="$SOURCE/tests/bench/performance-report-sample"
+report "$sample" || fail "the sample's table: exit $?"
+has "measured 2026-12-14 14:04 UTC" "the date of the measurement"
+has "10044 discs, 1 worker(s): 1.75x; 10044 discs, 2 worker(s): 1.77x; 99960 discs, 1 worker(s): 2.20x; 99960 discs, 2 worker(s): 1.83x | yes" "LAMMPS ratios"
+has "368 B at 10^5, 324 B at 10^6 | yes" "memory per disc"
+has "79.8 / 94.8 / 83.9 ns (the largest at +19 %; the faster of 2 run(s) each) | yes" "cost per particle-step"
+has "far cores: 1.58x (5 rounds; 2 threads / 2 copies 0.80); near cores: no round | far: no, near: ?" "two threads, default"
+has "far cores: 1.81x (5 rounds; 2 threads / 2 copies 0.91); near cores: no round | far: yes" "two threads, fine"
+has "1.86x (83.9 ns on 1 thread" "two threads, 10^6 discs"
+has "587 B per particle-step" "the step's traffic"
+has "48.8 GB/s on 1 thread, 92.1 on 2; the step draws 14 % on 1 thread, 14 % on 2 | no" "share of the bandwidth"
+rows=$(grep -c '^| [a-z]' "$WORK/table.md")
+[ "$rows" -eq 9 ] || fail "the sample's table has $rows rows, expected 9 (the header and 8 goals)"
+
+# Outputs missing: every row still there, its figure and verdict unknown, not judged.
+partial="$WORK/partial"
+cp -r "$sample" "$partial"
+rm "$partial/lammps.txt" "$partial/traffic-totals.txt" "$partial/pairs-fine.txt"
+report "$partial" || fail "the table without some outputs: exit $?"
+has "| no result | ? |" "LAMMPS without its output"
+has "? B per particle-step" "the traffic without its output"
+has "far cores: no result; near cores: no result | far: ?, near: ?" "fine without its output"
+has "368 B at 10^5, 324 B at 10^6 | yes" "the rows whose outputs are there"
+
+# LAMMPS's physics differ at one size: no ratio claimed there, so the goal is not met.
+differ="$WORK/differ"
+cp -r "$sample" "$differ"
+sed -i 's/| 2.20 |$/| n\/a (physics differ) |/' "$differ/lammps.txt"
+report "$differ" || fail "the table with other physics: exit $?"
+has "99960 discs, 1 worker(s): n/a (physics differ);" "the case with other physics"
+grep -F "granular packing" "$WORK/table.md" | grep -qF "| no |" || fail "other physics still judged as met"
+
+# A folder that no run of the report kept is refused.
+mkdir -p "$WORK/empty"
+if bash "$SOURCE/bench/performance-report" --from "$WORK/empty" > /dev/null 2> "$WORK/err.txt"; then
+  fail "a folder without settings.txt accepted"
+fi
+grep -q "no settings.txt" "$WORK/err.txt" || fail "the refusal does not say why: $(cat "$WORK/err.txt")"
+
+finish
