@@ -4,6 +4,7 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "app/signal_flag.h"
 #include "render/render_run.h"
 
 namespace chipdem::app {
@@ -47,6 +48,7 @@ CommandAction registerRenderCommand(CLI::App& app) {
     opt.render.color_mode = a->color;
     opt.movie_path = a->movie;
     opt.fps = a->fps;
+    opt.stop_requested = &installStopSignals();  // Ctrl-C: the frames begun are finished
     return render::renderCommand(a->run, opt, std::cout, std::cerr);
   };
 }

@@ -70,6 +70,7 @@ int renderAfterRun(const std::string& h5_path, const std::string& out_dir, bool 
   opt.movie_path =
       (fs::path(out_dir) / (render::ffmpegAvailable() ? "movie.mp4" : "movie.ogv")).string();
   if (!quiet) opt.log = &std::cout;
+  opt.stop_requested = &installStopSignals();  // still the run's: Ctrl-C stops the frames too
   std::ostringstream sink;
   std::ostream& out = quiet ? static_cast<std::ostream&>(sink) : std::cout;
   if (int rc = render::renderCommand(h5_path, opt, out, std::cerr); rc != 0) return rc;

@@ -150,20 +150,28 @@ void FrameRenderer::renderToPng(const io::RunStatic& run, const io::FrameState& 
   writePng(img, path);
 }
 
+// Into PATH.partial, renamed to PATH when whole: a killed process leaves no truncated PNG.
 void writePng(vtkImageData* image, const std::string& path) {
+  const std::string partial = path + ".partial";
   {
     // vtkPNGWriter only warns on failure: check we can create the file first.
-    std::ofstream probe(path, std::ios::binary | std::ios::trunc);
+    std::ofstream probe(partial, std::ios::binary | std::ios::trunc);
     if (!probe) throw std::runtime_error(path + ": cannot write PNG (folder missing or not writable)");
   }
   auto w = vtkSmartPointer<vtkPNGWriter>::New();
-  w->SetFileName(path.c_str());
+  w->SetFileName(partial.c_str());
   w->SetInputData(image);
   w->Write();
+  std::error_code ec;
   if (w->GetErrorCode() != 0) {
-    std::error_code ec;
-    std::filesystem::remove(path, ec);
+    std::filesystem::remove(partial, ec);
     throw std::runtime_error(path + ": writing PNG failed");
+  }
+  std::filesystem::rename(partial, path, ec);
+  if (ec) {
+    const std::string why = ec.message();
+    std::filesystem::remove(partial, ec);
+    throw std::runtime_error(path + ": writing PNG failed (" + why + ")");
   }
 }
 

@@ -124,14 +124,19 @@ RenderRunResult renderRunFrames(const std::string& path, const RenderRunOptions&
   // Frames are encoded while the next are drawn: on 2 cores 22-24 frames/s against 11-12 with
   // the encoding in the loop (the default run's 63 frames, 1280x720); 3 writers gave no more.
   BackgroundPngWriter writer(std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8));
+  result.frames_asked = static_cast<int>(frames.size());
   for (int k : frames) {
+    if (opt.stop_requested && opt.stop_requested->load()) {
+      result.interrupted = true;
+      break;
+    }
     const io::FrameState frame = reader.readFrame(k);
     const std::string file = (fs::path(opt.out_dir) / frameFileName(k)).string();
     written(writer.write(renderer.render(reader.staticData(), frame), file));
   }
   for (const std::string& file : writer.finish()) written(file);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!opt.movie_path.empty()) {
+  if (!opt.movie_path.empty() && !result.interrupted) {
     writeMovie(result.frame_files, opt.movie_path, opt.fps);
     result.movie_file = opt.movie_path;
   }
@@ -155,6 +160,12 @@ int renderCommand(const std::string& path, const RenderRunOptions& opt, std::ost
   using namespace chipdem::app;
   try {
     RenderRunResult r = renderRunFrames(path, opt);
+    if (r.interrupted) {
+      err << "chipdem render: interrupted: " << r.frame_files.size() << " of " << r.frames_asked
+          << " frame(s) written into " << opt.out_dir << " (each whole)"
+          << (opt.movie_path.empty() ? "" : "; no movie") << '\n';
+      return kExitInterrupted;
+    }
     out << "rendered " << r.frame_files.size() << " frame(s) into " << opt.out_dir << " ("
         << std::fixed << std::setprecision(2) << r.framesPerSecond() << " frames/s, "
         << opt.render.width_px << "x" << opt.render.height_px << ", colour "

@@ -1,5 +1,6 @@
 #pragma once
 // Whole-run entry points used by `chipdem render`, `chipdem plot` and `chipdem run --render`.
+#include <atomic>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -29,12 +30,16 @@ struct RenderRunOptions {
   std::string movie_path;         // empty: no movie; .ogv or .mp4
   double fps = 25;                // movie frame rate
   std::ostream* log = nullptr;    // progress lines (null: quiet)
+  // Set (SIGINT, SIGTERM): no frame is begun after it; the frames begun are finished, no movie.
+  const std::atomic<bool>* stop_requested = nullptr;
 };
 
 struct RenderRunResult {
   std::vector<std::string> frame_files;
   std::string movie_file;  // empty when no movie was asked for
   double seconds = 0;      // wall time of the rendering (without the movie)
+  int frames_asked = 0;    // the range's frames; more than frame_files when interrupted
+  bool interrupted = false;
   double framesPerSecond() const { return seconds > 0 ? frame_files.size() / seconds : 0; }
 };
 
@@ -51,7 +56,8 @@ std::vector<std::string> plotRun(const std::string& run_h5_path, const std::stri
 // Prints the colour-mode registry (name, legend, description), one mode a line.
 void printColorModes(std::ostream& out);
 
-// The command behaviours with their exit codes (0 ok, 2 bad input, 4 could not write outputs),
+// The command behaviours with their exit codes (0 ok, 2 bad input, 4 could not write outputs,
+// 130 interrupted: the frames written are whole and listed, no movie),
 // messages on `err`. The app's CLI parsing calls these; tests call them in-process.
 int renderCommand(const std::string& run_h5_path, const RenderRunOptions& options,
                   std::ostream& out, std::ostream& err);

@@ -5,9 +5,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <streambuf>
 
 #include "app/exit_codes.h"
 #include "render/movie_writer.h"
@@ -69,6 +71,53 @@ TEST(RenderCommand, RendersSelectedFramesAndOgvMovie) {
   EXPECT_GT(fs::file_size(d + "/movie.ogv"), 100u);
   for (const auto& e : fs::directory_iterator(d))
     EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
+}
+
+// A log that asks the render to stop once it has listed `after` files (as Ctrl-C would).
+class StopAfterLines : public std::streambuf {
+ public:
+  StopAfterLines(std::atomic<bool>& stop, int after) : stop_(stop), left_(after) {}
+
+ protected:
+  int overflow(int c) override {
+    if (c == '\n' && --left_ == 0) stop_.store(true);
+    return c;
+  }
+
+ private:
+  std::atomic<bool>& stop_;
+  int left_;
+};
+
+TEST(RenderCommand, AStopRequestEndsWithWholeListedFramesAndNoMovie) {
+  const std::string file = outputDir() + "/cmd_stop." + std::to_string(::getpid()) + ".h5";
+  testing::RemoveAtExit cleanup{file};
+  testing::writeRunFile(file, testing::testScene(), 12);
+  const std::string d = freshDir("cmd_stop");
+  auto o = smallOptions(d);
+  o.movie_path = d + "/movie.ogv";
+  std::atomic<bool> stop{false};
+  StopAfterLines stop_after_one(stop, 1);
+  std::ostream log(&stop_after_one);
+  o.log = &log;
+  o.stop_requested = &stop;
+  Result r = run(file, o);
+  EXPECT_EQ(r.code, app::kExitInterrupted) << r.err;
+  EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("of 12 frame(s)"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d + "/movie.ogv"));
+  int pngs = 0;
+  for (const auto& e : fs::directory_iterator(d)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_EQ(name.find(".partial"), std::string::npos) << name;
+    if (e.path().extension() == ".png") {
+      ++pngs;
+      EXPECT_GT(fs::file_size(e.path()), 100u) << name;
+    }
+  }
+  EXPECT_GE(pngs, 1);
+  EXPECT_LT(pngs, 12);  // stopped: the frames after the request were not begun
+  EXPECT_NE(r.err.find(std::to_string(pngs) + " of 12"), std::string::npos) << r.err;
 }
 
 TEST(RenderCommand, Mp4NeedsFfmpegOrWorks) {
