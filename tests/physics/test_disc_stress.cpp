@@ -129,8 +129,11 @@ TEST(DiscStress, CompressionIsNegative) {
   StrainedLattice L = strained(0, -1e-5, 0);
   Simulation sim(L.world, L.params);
   const ParticleArrays& p = L.world.particles;
-  for (std::size_t q = 0; q < p.size(); ++q)
-    if (interior(L.world, static_cast<std::int32_t>(q))) EXPECT_LT(p.fibre_plane_normal_stress[q], 0) << q;
+  for (std::size_t q = 0; q < p.size(); ++q) {
+    if (interior(L.world, static_cast<std::int32_t>(q))) {
+      EXPECT_LT(p.fibre_plane_normal_stress[q], 0) << q;
+    }
+  }
 }
 
 TEST(DiscStress, NotComputedWithoutAStressRule) {
