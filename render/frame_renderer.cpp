@@ -144,12 +144,6 @@ vtkSmartPointer<vtkImageData> FrameRenderer::render(const io::RunStatic& run,
   return m.window.renderToImage();
 }
 
-void FrameRenderer::renderToPng(const io::RunStatic& run, const io::FrameState& frame,
-                                const std::string& path) {
-  auto img = render(run, frame);
-  writePng(img, path);
-}
-
 // Into PATH.partial, renamed to PATH when whole: a killed process leaves no truncated PNG.
 void writePng(vtkImageData* image, const std::string& path) {
   const std::string partial = path + ".partial";

@@ -46,8 +46,6 @@ class FrameRenderer {
   void setBonds(const io::BondTable* bonds);
   // RGB image, width_px x height_px.
   vtkSmartPointer<vtkImageData> render(const io::RunStatic& run, const io::FrameState& frame);
-  // Renders and writes a PNG (throws std::runtime_error when the file cannot be written).
-  void renderToPng(const io::RunStatic& run, const io::FrameState& frame, const std::string& path);
 
  private:
   struct Impl;
