@@ -205,7 +205,11 @@ int runCommand(const RunArgs& a) {
   if (outcome.summary.status == RunStatus::Failed)
     std::cerr << "chipdem run: " << outcome.summary.message << "\n";
 #ifdef CHIPDEM_HAVE_RENDER
-  if (a.render && outcome.summary.frames > 0) {
+  if (a.render && outcome.summary.status == RunStatus::Interrupted) {
+    // The stop asked for covers the frames too; they can be drawn from run.h5 at any time.
+    std::cerr << "chipdem run: interrupted: frames not rendered (chipdem render " << outcome.h5_path
+              << " --out " << (std::filesystem::path(out_dir) / "frames").string() << ")\n";
+  } else if (a.render && outcome.summary.frames > 0) {
     if (int rc = renderAfterRun(outcome.h5_path, out_dir, a.quiet); rc != 0) return rc;
   }
 #endif
