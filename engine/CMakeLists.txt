@@ -20,6 +20,10 @@ add_custom_command(
   DEPENDS ${MATERIAL_PRESET_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_materials.cmake)
 
 add_library(engine STATIC ${ENGINE_SOURCES} ${EMBEDDED_HEADER} ${EMBEDDED_MATERIALS_HEADER})
+# The block kernels only: selects of products stay selects (with trapping maths GCC moves a
+# product into a select's branch, where it might trap, and the loop is not vectorised). Values
+# and their bits are the same: the tests compare the kernels with the scalar laws bit for bit.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/laws/beam_block.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 target_include_directories(engine PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(engine PUBLIC CHIPDEM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(engine PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX

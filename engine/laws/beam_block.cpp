@@ -59,4 +59,61 @@ void evaluateUndamagedBlock(BeamBlock& b, int n, double fibre_x, double fibre_y)
   }
 }
 
+namespace {
+
+// A bond type's value from a table of three, as a select on the type (0, 1 or 2): the table
+// held in locals, so that the loop vectorises (loads under the select would not).
+struct ByType {
+  double of0, of1, of2;
+  explicit ByType(const double (&v)[3]) : of0(v[0]), of1(v[1]), of2(v[2]) {}
+  double operator()(double type) const { return type == 0 ? of0 : type == 1 ? of1 : of2; }
+};
+
+}  // namespace
+
+// Selects only: with products in the same loop GCC would compute each product for all three
+// types and select among them.
+__attribute__((target_clones("avx2", "default")))
+void selectTypeConstants(BeamBlock& b, int n, const BlockTypeTable& table) {
+  const ByType axial(table.axial_rigidity), bending(table.bending_rigidity), damping(table.damping_time);
+  const ByType inv_area(table.inv_area), bending_stress(table.bending_stress_factor);
+  const ByType shear_stress(table.shear_stress_factor);
+  const ByType tensile(table.tensile), shear(table.shear), compressive(table.compressive);
+  const ByType transverse(table.transverse), in_plane_shear(table.in_plane_shear), hashin(table.hashin);
+  for (int m = 0; m < n; ++m) {
+    const double t = b.type[m];
+    b.axial_rigidity[m] = axial(t);
+    b.bending_rigidity[m] = bending(t);
+    b.damping_time[m] = damping(t);
+    b.inv_area[m] = inv_area(t);
+    b.bending_stress_factor[m] = bending_stress(t);
+    b.shear_stress_factor[m] = shear_stress(t);
+    b.tensile_r[m] = tensile(t);
+    b.shear_r[m] = shear(t);
+    b.compressive_r[m] = compressive(t);
+    b.transverse_r[m] = transverse(t);
+    b.in_plane_shear_r[m] = in_plane_shear(t);
+    b.on_discs[m] = hashin(t);
+  }
+}
+
+__attribute__((target_clones("avx2", "default")))
+void screenBlockFailures(BeamBlock& b, int n) {
+  for (int m = 0; m < n; ++m) {
+    // compressionIndex, and failureIndex's larger of the two ratios (its comparison, its order).
+    const double compression = -b.min_normal[m] * b.compressive_r[m];
+    const double tensile = b.max_normal[m] * b.tensile_r[m];
+    const double shear = b.shear[m] * b.shear_r[m];
+    const double bond_stress = shear > tensile ? shear : tensile;
+    // hashinTerms(...).index(): std::max(x, 0.0) is x < 0 ? 0 : x.
+    const double opening = (b.disc_transverse[m] < 0 ? 0.0 : b.disc_transverse[m]) * b.transverse_r[m];
+    const double sliding = std::abs(b.disc_shear[m]) * b.in_plane_shear_r[m];
+    const double hashin = std::sqrt(opening * opening + sliding * sliding);
+    const double index = b.on_discs[m] != 0 ? hashin : bond_stress;
+    b.index[m] = index;
+    const bool quiet = (b.general[m] == 0) & (b.peak[m] <= 1) & (index < 1) & (compression < 1);
+    b.quiet[m] = quiet ? 1.0 : 0.0;
+  }
+}
+
 }  // namespace chipdem

@@ -27,10 +27,39 @@ struct BeamBlock {
   double stress_transverse[kSize], stress_shear[kSize];
   // Not 0: outside the shortcuts' ranges (or not finite); the outputs above are not the law's.
   double general[kSize];  // a double, not a bool: the loop vectorises with SSE2
+
+  // The failure screen's inputs (screenBlockFailures): the bond type (0, 1, 2), the bond's
+  // largest failure index so far and the traction its HashinMatrix rule reads
+  // (bondFibrePlaneStress), Pa; the type's strengths as reciprocals (StrengthReciprocals, 1/Pa)
+  // and its rule (1: HashinMatrix, 0: BondStress).
+  double type[kSize], peak[kSize], disc_transverse[kSize], disc_shear[kSize];
+  double tensile_r[kSize], shear_r[kSize], compressive_r[kSize], transverse_r[kSize], in_plane_shear_r[kSize];
+  double on_discs[kSize];
+  // Its outputs: the failure index under the type's rule, and not 0 when the bond stays quiet:
+  // in the shortcuts' ranges, undamaged and below both indices' 1 (the block's outputs are then
+  // the bond's, and only its peak may grow).
+  double index[kSize], quiet[kSize];
 };
+
+// Per bond type (0, 1, 2), the block's constants: the law's (BeamSectionConstants, the damping
+// time) and the failure screen's (StrengthReciprocals; hashin: 1 for FailureRule::HashinMatrix).
+struct BlockTypeTable {
+  double axial_rigidity[3], bending_rigidity[3], damping_time[3];
+  double inv_area[3], bending_stress_factor[3], shear_stress_factor[3];
+  double tensile[3], shear[3], compressive[3], transverse[3], in_plane_shear[3], hashin[3];
+};
+
+// Each bond's type constants from the table, by its `type`: a loop of selects, cheaper than a
+// copy per bond in the scalar fill.
+void selectTypeConstants(BeamBlock& b, int n, const BlockTypeTable& table);
 
 // Bonds 0 .. n-1 of the block; fibre: the fibre direction (the disc-stress terms). Compiled
 // for AVX2 and for the baseline, picked when the program starts (the same bits: no FMA).
 void evaluateUndamagedBlock(BeamBlock& b, int n, double fibre_x, double fibre_y);
+
+// After evaluateUndamagedBlock: each bond's failure index (failureIndex, or hashinFailureIndex
+// on the discs' traction) and whether it is quiet, bit for bit the scalar rules' numbers. Why:
+// nine bonds in ten are quiet in a cut, and the scalar loop then only adds their terms.
+void screenBlockFailures(BeamBlock& b, int n);
 
 }  // namespace chipdem

@@ -32,20 +32,38 @@ struct BondTypeConstants {
   std::array<BeamSectionConstants, kBondTypeCount> section;
   std::array<StrengthReciprocals, kBondTypeCount> strengths;
   std::array<double, kBondTypeCount> softening_length;
+  BlockTypeTable block;  // the block's (selectTypeConstants)
   explicit BondTypeConstants(const BondArrays& b) {
+    static_assert(kBondTypeCount == 3, "BlockTypeTable holds three types");
     for (int type = 0; type < kBondTypeCount; ++type) {
       section[type] = BeamSectionConstants(b.sections[type]);
       strengths[type] = StrengthReciprocals(b.sections[type]);
       softening_length[type] = effectiveSofteningLength(b.sections[type]);
+      const BeamSectionConstants& c = section[type];
+      block.axial_rigidity[type] = c.axial_rigidity;
+      block.bending_rigidity[type] = c.bending_rigidity;
+      block.damping_time[type] = b.damping_time_by_type[type];
+      block.inv_area[type] = c.inv_area;
+      block.bending_stress_factor[type] = c.bending_stress_factor;
+      block.shear_stress_factor[type] = c.shear_stress_factor;
+      const StrengthReciprocals& r = strengths[type];
+      block.tensile[type] = r.tensile;
+      block.shear[type] = r.shear;
+      block.compressive[type] = r.compressive;
+      block.transverse[type] = r.transverse;
+      block.in_plane_shear[type] = r.in_plane_shear;
+      block.hashin[type] = b.sections[type].failure_rule == FailureRule::HashinMatrix ? 1.0 : 0.0;
     }
   }
 };
 
 // Intact bonds from position a of the chunk's [a, hi) into the block, with their bond indices;
-// returns the position after the last one taken.
-template <bool partial>
-long fillBlock(const World& w, const BondTypeConstants& types, const std::vector<std::int32_t>& awake,
-               long a, long hi, BeamBlock& block, std::int32_t* bonds, int& n) {
+// returns the position after the last one taken. kStress: the discs' traction for the failure
+// screen (zero without: no type reads it). plain_ends[n]: plainEnds(i, j) of each bond.
+template <bool partial, bool kStress, class PlainEnds>
+long fillBlock(const World& w, const std::vector<std::int32_t>& awake,
+               const PlainEnds& plainEnds, long a, long hi, BeamBlock& block, std::int8_t* plain_ends,
+               std::int32_t* bonds, int& n) {
   const ParticleArrays& p = w.particles;
   const BondArrays& b = w.bonds;
   n = 0;
@@ -53,8 +71,6 @@ long fillBlock(const World& w, const BondTypeConstants& types, const std::vector
     const long k = partial ? awake[a] : a;
     if (b.broken[k]) continue;
     const std::int32_t i = b.i[k], j = b.j[k];
-    const int type = b.type[k];
-    const BeamSectionConstants& c = types.section[type];
     block.rx[n] = p.x[j] - p.x[i];
     block.ry[n] = p.y[j] - p.y[i];
     block.vx[n] = p.vx[j] - p.vx[i];
@@ -67,12 +83,12 @@ long fillBlock(const World& w, const BondTypeConstants& types, const std::vector
     block.dir_x[n] = rest.dir_x;
     block.dir_y[n] = rest.dir_y;
     block.rest_length[n] = rest.length;
-    block.axial_rigidity[n] = c.axial_rigidity;
-    block.bending_rigidity[n] = c.bending_rigidity;
-    block.damping_time[n] = b.damping_time_by_type[type];
-    block.inv_area[n] = c.inv_area;
-    block.bending_stress_factor[n] = c.bending_stress_factor;
-    block.shear_stress_factor[n] = c.shear_stress_factor;
+    block.type[n] = b.type[k];
+    block.peak[n] = b.peak_failure_index[k];
+    const FibreFrameStress discs = kStress ? bondFibrePlaneStress(p, i, j) : FibreFrameStress{0, 0};
+    block.disc_transverse[n] = discs.transverse;
+    block.disc_shear[n] = discs.shear;
+    plain_ends[n] = plainEnds(i, j);
     bonds[n++] = static_cast<std::int32_t>(k);
   }
   return a;
@@ -139,13 +155,39 @@ void Simulation::bondLoop(int t, int threads) {
       bond_stress_shear_[q] += stress.shear;
     }
   };
+  // A bond's ends are plain when neither is shared (an earlier thread may add to its sums): the
+  // awake ones' terms go straight into their sums. The code: kEndI | kEndJ for the awake ends,
+  // 0 for a shared end.
+  constexpr std::int8_t kEndI = 1, kEndJ = 2;
+  const auto isShared = [&](std::int32_t q) {
+    return kMayShare && (w_.bond_incidence[w_.bond_offset[q]] >> 1) < first_bond;
+  };
+  const auto plainEnds = [&](std::int32_t i, std::int32_t j) -> std::int8_t {
+    if (isShared(i) || isShared(j)) return 0;
+    if (!partial) return kEndI | kEndJ;
+    return (p.asleep[i] ? 0 : kEndI) | (p.asleep[j] ? 0 : kEndJ);
+  };
   BeamBlock block;
+  std::int8_t plain_ends[BeamBlock::kSize];
   std::int32_t block_bonds[BeamBlock::kSize];
+  double* const sum_fx = p.fx.data();
+  double* const sum_fy = p.fy.data();
+  double* const sum_torque = p.torque.data();
+  double* const sum_dissipated = p.damping_dissipated.data();
+  double* const sum_transverse = bond_stress_transverse_.data();
+  double* const sum_shear = bond_stress_shear_.data();
+  double* const peak = b.peak_failure_index.data();
+  const std::int32_t* const bond_i = b.i.data();
+  const std::int32_t* const bond_j = b.j.data();
   for (long a = lo; a < hi;) {
     int n = 0;
-    a = fillBlock<partial>(w_, types, active_.bonds, a, hi, block, block_bonds, n);
+    a = fillBlock<partial, kStress>(w_, active_.bonds, plainEnds, a, hi, block, plain_ends, block_bonds, n);
+    selectTypeConstants(block, n, types.block);
     evaluateUndamagedBlock(block, n, w_.fibre_direction.x(), w_.fibre_direction.y());
-    for (int m = 0; m < n; ++m) {
+    screenBlockFailures(block, n);
+    // Every other bond, one at a time (out of line: the loop below then holds its pointers in
+    // registers).
+    const auto outOfBlock = [&](int m) __attribute__((noinline)) {
       const std::int32_t k = block_bonds[m];
       const std::int32_t i = b.i[k], j = b.j[k];
       const int type = b.type[k];
@@ -166,17 +208,14 @@ void Simulation::bondLoop(int t, int threads) {
         if (!i_asleep) addTerms(i, -fx, -fy, torque_i, (j_asleep ? 1.0 : 0.5) * power * dt, stress);
         if (!j_asleep) addTerms(j, fx, fy, torque_j, (i_asleep ? 1.0 : 0.5) * power * dt, stress);
       };
-      // The common case first: an undamaged bond within the shortcuts' ranges that stays below
-      // its strength (index < 1: neither ruptures nor starts to soften, whatever kappa_f is)
-      // takes the block's outputs as they are.
-      if (b.peak_failure_index[k] <= 1 && block.general[m] == 0) {
-        const FailureIndex f = failureOf(block.max_normal[m], block.min_normal[m], block.shear[m]);
-        if (f.value < 1 && f.compression < 1) {
-          if (f.value > b.peak_failure_index[k]) b.peak_failure_index[k] = f.value;
-          addBond(block.fx[m], block.fy[m], block.torque_i[m], block.torque_j[m], block.dissipation_power[m],
-                  {kStress ? block.stress_transverse[m] : 0.0, kStress ? block.stress_shear[m] : 0.0});
-          continue;
-        }
+      // The common case first (the block's screen): an undamaged bond within the shortcuts'
+      // ranges that stays below its strength (index < 1: neither ruptures nor starts to soften,
+      // whatever kappa_f is) takes the block's outputs as they are.
+      if (block.quiet[m] != 0) {
+        if (block.index[m] > block.peak[m]) b.peak_failure_index[k] = block.index[m];
+        addBond(block.fx[m], block.fy[m], block.torque_i[m], block.torque_j[m], block.dissipation_power[m],
+                {kStress ? block.stress_transverse[m] : 0.0, kStress ? block.stress_shear[m] : 0.0});
+        return;
       }
       const BeamSectionConstants& c = types.section[type];
       // Brittle types (no softening length) rupture at 1: no division.
@@ -205,7 +244,7 @@ void Simulation::bondLoop(int t, int threads) {
         const double stretch = blockInput(block, m).rel_position.norm() - block.rest_length[m];
         const double kept = stretch < 0 ? normalSpringEnergy(-stretch, w_.crack_contact[type]) : 0.0;
         events.push_back({k, energies().energy - kept, rupture});
-        continue;
+        return;
       }
       if (f.value > kappa_before && f.value > 1) {
         // Damage grows: the energy it takes out of the bond is dissipated by fracture.
@@ -223,6 +262,37 @@ void Simulation::bondLoop(int t, int threads) {
                             : fibrePlaneTerm(-0.5 * Vec2(block.rx[m], block.ry[m]), r.force_on_j,
                                              w_.fibre_direction);
       addBond(r.force_on_j.x(), r.force_on_j.y(), r.torque_i, r.torque_j, r.dissipation_power, stress);
+    };
+    // Quiet bonds with plain ends, in runs between the others: the block's outputs into the
+    // awake ends' sums (addTerms' arithmetic, in bond order), and the peak index where it grows.
+    const auto addEnd = [&](std::int32_t q, double fx, double fy, double torque, double dissipated, int m) {
+      sum_fx[q] += fx;
+      sum_fy[q] += fy;
+      sum_torque[q] += torque;
+      sum_dissipated[q] += dissipated;
+      if (kStress) {
+        sum_transverse[q] += block.stress_transverse[m];
+        sum_shear[q] += block.stress_shear[m];
+      }
+    };
+    for (int m = 0; m < n; ++m) {
+      const std::int8_t ends = plain_ends[m];
+      if (ends == 0 || block.quiet[m] == 0) {
+        outOfBlock(m);
+        continue;
+      }
+      const std::int32_t k = block_bonds[m], i = bond_i[k], j = bond_j[k];
+      if (block.index[m] > block.peak[m]) peak[k] = block.index[m];
+      const double fx = block.fx[m], fy = block.fy[m], power = block.dissipation_power[m];
+      if (!partial || ends == (kEndI | kEndJ)) {
+        const double dissipated = 0.5 * power * dt;
+        addEnd(i, -fx, -fy, block.torque_i[m], dissipated, m);
+        addEnd(j, fx, fy, block.torque_j[m], dissipated, m);
+      } else if (ends == kEndI) {  // next to a sleeping disc the awake one books the whole
+        addEnd(i, -fx, -fy, block.torque_i[m], 1.0 * power * dt, m);
+      } else {
+        addEnd(j, fx, fy, block.torque_j[m], 1.0 * power * dt, m);
+      }
     }
   }
 }
