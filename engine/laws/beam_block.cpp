@@ -78,8 +78,8 @@ void selectTypeConstants(BeamBlock& b, int n, const BlockTypeTable& table) {
   const ByType axial(table.axial_rigidity), bending(table.bending_rigidity), damping(table.damping_time);
   const ByType inv_area(table.inv_area), bending_stress(table.bending_stress_factor);
   const ByType shear_stress(table.shear_stress_factor);
-  const ByType tensile(table.tensile), shear(table.shear), compressive(table.compressive);
-  const ByType transverse(table.transverse), in_plane_shear(table.in_plane_shear), hashin(table.hashin);
+  const ByType normal(table.normal), shear(table.shear), compressive(table.compressive);
+  const ByType hashin(table.hashin);
   for (int m = 0; m < n; ++m) {
     const double t = b.type[m];
     b.axial_rigidity[m] = axial(t);
@@ -88,11 +88,9 @@ void selectTypeConstants(BeamBlock& b, int n, const BlockTypeTable& table) {
     b.inv_area[m] = inv_area(t);
     b.bending_stress_factor[m] = bending_stress(t);
     b.shear_stress_factor[m] = shear_stress(t);
-    b.tensile_r[m] = tensile(t);
+    b.normal_r[m] = normal(t);
     b.shear_r[m] = shear(t);
     b.compressive_r[m] = compressive(t);
-    b.transverse_r[m] = transverse(t);
-    b.in_plane_shear_r[m] = in_plane_shear(t);
     b.on_discs[m] = hashin(t);
   }
 }
@@ -102,12 +100,12 @@ void screenBlockFailures(BeamBlock& b, int n) {
   for (int m = 0; m < n; ++m) {
     // compressionIndex, and failureIndex's larger of the two ratios (its comparison, its order).
     const double compression = -b.min_normal[m] * b.compressive_r[m];
-    const double tensile = b.max_normal[m] * b.tensile_r[m];
+    const double tensile = b.max_normal[m] * b.normal_r[m];
     const double shear = b.shear[m] * b.shear_r[m];
     const double bond_stress = shear > tensile ? shear : tensile;
     // hashinTerms(...).index(): std::max(x, 0.0) is x < 0 ? 0 : x.
-    const double opening = (b.disc_transverse[m] < 0 ? 0.0 : b.disc_transverse[m]) * b.transverse_r[m];
-    const double sliding = std::abs(b.disc_shear[m]) * b.in_plane_shear_r[m];
+    const double opening = (b.disc_transverse[m] < 0 ? 0.0 : b.disc_transverse[m]) * b.normal_r[m];
+    const double sliding = std::abs(b.disc_shear[m]) * b.shear_r[m];
     const double hashin = std::sqrt(opening * opening + sliding * sliding);
     const double index = b.on_discs[m] != 0 ? hashin : bond_stress;
     b.index[m] = index;

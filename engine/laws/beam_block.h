@@ -30,11 +30,11 @@ struct BeamBlock {
 
   // The failure screen's inputs (screenBlockFailures): the bond type (0, 1, 2), the bond's
   // largest failure index so far and the traction its HashinMatrix rule reads
-  // (bondFibrePlaneStress), Pa; the type's strengths as reciprocals (StrengthReciprocals, 1/Pa)
-  // and its rule (1: HashinMatrix, 0: BondStress).
+  // (bondFibrePlaneStress), Pa; the type's strengths as reciprocals, 1/Pa, of its rule's two
+  // (normal_r: tensile or Y_T, shear_r: shear or S12; StrengthReciprocals) and of crushing, and
+  // its rule (on_discs 1: HashinMatrix, 0: BondStress).
   double type[kSize], peak[kSize], disc_transverse[kSize], disc_shear[kSize];
-  double tensile_r[kSize], shear_r[kSize], compressive_r[kSize], transverse_r[kSize], in_plane_shear_r[kSize];
-  double on_discs[kSize];
+  double normal_r[kSize], shear_r[kSize], compressive_r[kSize], on_discs[kSize];
   // Its outputs: the failure index under the type's rule, and not 0 when the bond stays quiet:
   // in the shortcuts' ranges, undamaged and below both indices' 1 (the block's outputs are then
   // the bond's, and only its peak may grow).
@@ -42,11 +42,13 @@ struct BeamBlock {
 };
 
 // Per bond type (0, 1, 2), the block's constants: the law's (BeamSectionConstants, the damping
-// time) and the failure screen's (StrengthReciprocals; hashin: 1 for FailureRule::HashinMatrix).
+// time) and the failure screen's (the reciprocals its rule reads, StrengthReciprocals: tensile
+// and shear for BondStress, transverse and in-plane shear for HashinMatrix; compressive; hashin:
+// 1 for HashinMatrix).
 struct BlockTypeTable {
   double axial_rigidity[3], bending_rigidity[3], damping_time[3];
   double inv_area[3], bending_stress_factor[3], shear_stress_factor[3];
-  double tensile[3], shear[3], compressive[3], transverse[3], in_plane_shear[3], hashin[3];
+  double normal[3], shear[3], compressive[3], hashin[3];
 };
 
 // Each bond's type constants from the table, by its `type`: a loop of selects, cheaper than a

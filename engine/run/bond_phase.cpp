@@ -47,12 +47,11 @@ struct BondTypeConstants {
       block.bending_stress_factor[type] = c.bending_stress_factor;
       block.shear_stress_factor[type] = c.shear_stress_factor;
       const StrengthReciprocals& r = strengths[type];
-      block.tensile[type] = r.tensile;
-      block.shear[type] = r.shear;
+      const bool hashin = b.sections[type].failure_rule == FailureRule::HashinMatrix;
+      block.normal[type] = hashin ? r.transverse : r.tensile;
+      block.shear[type] = hashin ? r.in_plane_shear : r.shear;
       block.compressive[type] = r.compressive;
-      block.transverse[type] = r.transverse;
-      block.in_plane_shear[type] = r.in_plane_shear;
-      block.hashin[type] = b.sections[type].failure_rule == FailureRule::HashinMatrix ? 1.0 : 0.0;
+      block.hashin[type] = hashin ? 1.0 : 0.0;
     }
   }
 };

@@ -38,11 +38,9 @@ struct ThreeTypes {
       table.inv_area[t] = c.inv_area * (t + 2);
       table.bending_stress_factor[t] = c.bending_stress_factor * (t + 3);
       table.shear_stress_factor[t] = c.shear_stress_factor * (t + 4);
-      table.tensile[t] = r[t].tensile;
-      table.shear[t] = r[t].shear;
+      table.normal[t] = hashin[t] ? r[t].transverse : r[t].tensile;
+      table.shear[t] = hashin[t] ? r[t].in_plane_shear : r[t].shear;
       table.compressive[t] = r[t].compressive;
-      table.transverse[t] = r[t].transverse;
-      table.in_plane_shear[t] = r[t].in_plane_shear;
       table.hashin[t] = hashin[t] ? 1.0 : 0.0;
     }
   }
@@ -65,9 +63,8 @@ TEST(BeamBlockScreen, TypeConstantsAreTheTablesEntries) {
                   sameBits(b.bending_stress_factor[m], t.bending_stress_factor[k]) &&
                   sameBits(b.shear_stress_factor[m], t.shear_stress_factor[k]))
           << "bond " << m << " of type " << k;
-      ASSERT_TRUE(sameBits(b.tensile_r[m], t.tensile[k]) && sameBits(b.shear_r[m], t.shear[k]) &&
-                  sameBits(b.compressive_r[m], t.compressive[k]) && sameBits(b.transverse_r[m], t.transverse[k]) &&
-                  sameBits(b.in_plane_shear_r[m], t.in_plane_shear[k]) && sameBits(b.on_discs[m], t.hashin[k]))
+      ASSERT_TRUE(sameBits(b.normal_r[m], t.normal[k]) && sameBits(b.shear_r[m], t.shear[k]) &&
+                  sameBits(b.compressive_r[m], t.compressive[k]) && sameBits(b.on_discs[m], t.hashin[k]))
           << "bond " << m << " of type " << k;
     }
   }
