@@ -139,28 +139,39 @@ void Simulation::bondLoop(int t, int threads) {
   // A disc's incidences are in bond order: it is shared when its first bond lies before this
   // chunk's first one (an earlier thread may add to its sums).
   const long first_bond = lo < hi ? (partial ? active_.bonds[lo] : lo) : 0;
-  const auto addTerms = [&](std::int32_t q, double fx, double fy, double torque, double dissipated,
-                            const FibreFrameStress& stress) {
-    if (kMayShare && (w_.bond_incidence[w_.bond_offset[q]] >> 1) < first_bond) {
-      deferBondTerm(shared, {q, fx, fy, torque, dissipated, stress.transverse, stress.shear});
-      return;
-    }
-    p.fx[q] += fx;
-    p.fy[q] += fy;
-    p.torque[q] += torque;
-    p.damping_dissipated[q] += dissipated;
-    if (kStress) {
-      bond_stress_transverse_[q] += stress.transverse;
-      bond_stress_shear_[q] += stress.shear;
-    }
-  };
-  // A bond's ends are plain when neither is shared (an earlier thread may add to its sums): the
-  // awake ones' terms go straight into their sums. The code: kEndI | kEndJ for the awake ends,
-  // 0 for a shared end.
-  constexpr std::int8_t kEndI = 1, kEndJ = 2;
   const auto isShared = [&](std::int32_t q) {
     return kMayShare && (w_.bond_incidence[w_.bond_offset[q]] >> 1) < first_bond;
   };
+  double* const sum_fx = p.fx.data();
+  double* const sum_fy = p.fy.data();
+  double* const sum_torque = p.torque.data();
+  double* const sum_dissipated = p.damping_dissipated.data();
+  double* const sum_transverse = bond_stress_transverse_.data();
+  double* const sum_shear = bond_stress_shear_.data();
+  // One end's terms into its disc's sums; a shared disc's wait in the thread's list (addTerms).
+  // (The pointers by value: the tight loop below then keeps them in registers.)
+  const auto addToSums = [=](std::int32_t q, double fx, double fy, double torque, double dissipated,
+                             const FibreFrameStress& stress) {
+    sum_fx[q] += fx;
+    sum_fy[q] += fy;
+    sum_torque[q] += torque;
+    sum_dissipated[q] += dissipated;
+    if (kStress) {
+      sum_transverse[q] += stress.transverse;
+      sum_shear[q] += stress.shear;
+    }
+  };
+  const auto addTerms = [&](std::int32_t q, double fx, double fy, double torque, double dissipated,
+                            const FibreFrameStress& stress) {
+    if (isShared(q)) {
+      deferBondTerm(shared, {q, fx, fy, torque, dissipated, stress.transverse, stress.shear});
+      return;
+    }
+    addToSums(q, fx, fy, torque, dissipated, stress);
+  };
+  // A bond's ends are plain when neither is shared: the awake ones' terms go straight into their
+  // sums. The code: kEndI | kEndJ for the awake ends, 0 for a shared end.
+  constexpr std::int8_t kEndI = 1, kEndJ = 2;
   const auto plainEnds = [&](std::int32_t i, std::int32_t j) -> std::int8_t {
     if (isShared(i) || isShared(j)) return 0;
     if (!partial) return kEndI | kEndJ;
@@ -169,12 +180,6 @@ void Simulation::bondLoop(int t, int threads) {
   BeamBlock block;
   std::int8_t plain_ends[BeamBlock::kSize];
   std::int32_t block_bonds[BeamBlock::kSize];
-  double* const sum_fx = p.fx.data();
-  double* const sum_fy = p.fy.data();
-  double* const sum_torque = p.torque.data();
-  double* const sum_dissipated = p.damping_dissipated.data();
-  double* const sum_transverse = bond_stress_transverse_.data();
-  double* const sum_shear = bond_stress_shear_.data();
   double* const peak = b.peak_failure_index.data();
   const std::int32_t* const bond_i = b.i.data();
   const std::int32_t* const bond_j = b.j.data();
@@ -263,17 +268,7 @@ void Simulation::bondLoop(int t, int threads) {
       addBond(r.force_on_j.x(), r.force_on_j.y(), r.torque_i, r.torque_j, r.dissipation_power, stress);
     };
     // Quiet bonds with plain ends, in runs between the others: the block's outputs into the
-    // awake ends' sums (addTerms' arithmetic, in bond order), and the peak index where it grows.
-    const auto addEnd = [&](std::int32_t q, double fx, double fy, double torque, double dissipated, int m) {
-      sum_fx[q] += fx;
-      sum_fy[q] += fy;
-      sum_torque[q] += torque;
-      sum_dissipated[q] += dissipated;
-      if (kStress) {
-        sum_transverse[q] += block.stress_transverse[m];
-        sum_shear[q] += block.stress_shear[m];
-      }
-    };
+    // awake ends' sums (in bond order), and the peak index where it grows.
     for (int m = 0; m < n; ++m) {
       const std::int8_t ends = plain_ends[m];
       if (ends == 0 || block.quiet[m] == 0) {
@@ -283,14 +278,15 @@ void Simulation::bondLoop(int t, int threads) {
       const std::int32_t k = block_bonds[m], i = bond_i[k], j = bond_j[k];
       if (block.index[m] > block.peak[m]) peak[k] = block.index[m];
       const double fx = block.fx[m], fy = block.fy[m], power = block.dissipation_power[m];
+      const FibreFrameStress stress{kStress ? block.stress_transverse[m] : 0.0, kStress ? block.stress_shear[m] : 0.0};
       if (!partial || ends == (kEndI | kEndJ)) {
         const double dissipated = 0.5 * power * dt;
-        addEnd(i, -fx, -fy, block.torque_i[m], dissipated, m);
-        addEnd(j, fx, fy, block.torque_j[m], dissipated, m);
+        addToSums(i, -fx, -fy, block.torque_i[m], dissipated, stress);
+        addToSums(j, fx, fy, block.torque_j[m], dissipated, stress);
       } else if (ends == kEndI) {  // next to a sleeping disc the awake one books the whole
-        addEnd(i, -fx, -fy, block.torque_i[m], 1.0 * power * dt, m);
+        addToSums(i, -fx, -fy, block.torque_i[m], power * dt, stress);
       } else {
-        addEnd(j, fx, fy, block.torque_j[m], 1.0 * power * dt, m);
+        addToSums(j, fx, fy, block.torque_j[m], power * dt, stress);
       }
     }
   }
