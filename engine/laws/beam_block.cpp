@@ -5,7 +5,7 @@
 
 namespace chipdem {
 
-__attribute__((target_clones("avx2", "default")))
+__attribute__((target_clones("avx512f", "avx2", "default")))
 void evaluateUndamagedBlock(BeamBlock& b, int n, double fibre_x, double fibre_y) {
   for (int m = 0; m < n; ++m) {
     const double L = std::sqrt(b.rx[m] * b.rx[m] + b.ry[m] * b.ry[m]);
@@ -73,7 +73,7 @@ struct ByType {
 
 // Selects only: with products in the same loop GCC would compute each product for all three
 // types and select among them.
-__attribute__((target_clones("avx2", "default")))
+__attribute__((target_clones("avx512f", "avx2", "default")))
 void selectTypeConstants(BeamBlock& b, int n, const BlockTypeTable& table) {
   const ByType axial(table.axial_rigidity), bending(table.bending_rigidity), damping(table.damping_time);
   const ByType inv_area(table.inv_area), bending_stress(table.bending_stress_factor);
@@ -95,7 +95,7 @@ void selectTypeConstants(BeamBlock& b, int n, const BlockTypeTable& table) {
   }
 }
 
-__attribute__((target_clones("avx2", "default")))
+__attribute__((target_clones("avx512f", "avx2", "default")))
 void screenBlockFailures(BeamBlock& b, int n) {
   for (int m = 0; m < n; ++m) {
     // compressionIndex, and failureIndex's larger of the two ratios (its comparison, its order).

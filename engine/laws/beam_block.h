@@ -56,7 +56,8 @@ struct BlockTypeTable {
 void selectTypeConstants(BeamBlock& b, int n, const BlockTypeTable& table);
 
 // Bonds 0 .. n-1 of the block; fibre: the fibre direction (the disc-stress terms). Compiled
-// for AVX2 and for the baseline, picked when the program starts (the same bits: no FMA).
+// for AVX-512, AVX2 and the baseline, picked when the program starts (the same bits: no FMA,
+// see -ffp-contract=off; AVX-512F's FMAs would otherwise be contracted).
 void evaluateUndamagedBlock(BeamBlock& b, int n, double fibre_x, double fibre_y);
 
 // After evaluateUndamagedBlock: each bond's failure index (failureIndex, or hashinFailureIndex
