@@ -1,24 +1,46 @@
 #include "engine/laws/beam_block.h"
 
+#include "engine/laws/beam_bond.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace chipdem {
 
-__attribute__((target_clones("avx512f", "avx2", "default")))
-void evaluateUndamagedBlock(BeamBlock& b, int n, double fibre_x, double fibre_y) {
+namespace {
+
+// kAtanEighthHi / Lo's entry k as a sum of selects, one per entry (vectorised: a lookup would
+// not be, nor a chain of nine selects); adding the zeros changes no bit.
+struct AtanEighths {
+  static double pick(const double (&v)[9], double k) {
+    double entry = 0;
+    for (int e = 1; e <= 8; ++e) entry += k == e ? v[e] : 0.0;
+    return entry;
+  }
+  static double hi(double k) { return pick(kAtanEighthHi, k); }
+  static double lo(double k) { return pick(kAtanEighthLo, k); }
+};
+
+// The law of bonds 0 .. n-1. kTurned: bondRotationAngle's whole range (|y| <= x, its reduction
+// about an eighth); else only its first part, the series on t (|y| <= x / 8), whose result
+// is the reduction's at k = 0 bit for bit, without its division and selects.
+template <bool kTurned>
+[[gnu::always_inline]] inline void evaluateBlockLaw(BeamBlock& b, int n, double fibre_x, double fibre_y) {
   for (int m = 0; m < n; ++m) {
     const double L = std::sqrt(b.rx[m] * b.rx[m] + b.ry[m] * b.ry[m]);
     const double inv_L = 1 / L, inv_L0 = 1 / b.rest_length[m];
     const double ex = b.rx[m] * inv_L, ey = b.ry[m] * inv_L;
-    // bondRotationAngle's series, with its range as a flag.
+    // bondRotationAngle, with its range as a flag.
     const double y = b.dir_x[m] * ey - b.dir_y[m] * ex, x = b.dir_x[m] * ex + b.dir_y[m] * ey;
-    const bool in_series = std::abs(y) <= 0.125 * x;
-    const double t = y / x, t2 = t * t;
-    const double series =
-        -1.0 / 3 + t2 * (1.0 / 5 + t2 * (-1.0 / 7 + t2 * (1.0 / 9 + t2 * (-1.0 / 11 + t2 * (1.0 / 13 +
-        t2 * (-1.0 / 15 + t2 * (1.0 / 17)))))));
-    const double phi = std::copysign(t + t * (t2 * series), t);
+    const bool in_range = std::abs(y) <= (kTurned ? x : 0.125 * x);
+    const double t = y / x;
+    double phi;
+    if constexpr (kTurned) {
+      const double k = atanEighth(std::abs(t));
+      phi = reducedAtan(t, k, AtanEighths::hi(k), AtanEighths::lo(k));
+    } else {
+      phi = std::copysign(atanSeries(std::abs(t)), t);
+    }
     const double phi_rate = (b.vx[m] * -ey + b.vy[m] * ex) * inv_L;
     const double stretch = L - b.rest_length[m];
     const double stretch_rate = b.vx[m] * ex + b.vy[m] * ey;
@@ -55,8 +77,45 @@ void evaluateUndamagedBlock(BeamBlock& b, int n, double fibre_x, double fibre_y)
     const double r2 = fibre_x * (-0.5 * b.ry[m]) - fibre_y * (-0.5 * b.rx[m]);
     b.stress_transverse[m] = r2 * (fibre_x * fy - fibre_y * fx);
     b.stress_shear[m] = r2 * (fibre_x * fx + fibre_y * fy);
-    b.general[m] = in_series & wrapped ? 0.0 : 1.0;
+    b.general[m] = in_range & wrapped ? 0.0 : 1.0;
   }
+}
+
+// Copies bond m's law inputs (to) or outputs (back) between a block and a side block.
+void copyInputs(const BeamBlock& from, int m, BeamBlock& to, int q) {
+  for (auto field : {&BeamBlock::rx, &BeamBlock::ry, &BeamBlock::vx, &BeamBlock::vy, &BeamBlock::theta_i,
+                     &BeamBlock::theta_j, &BeamBlock::omega_i, &BeamBlock::omega_j, &BeamBlock::dir_x,
+                     &BeamBlock::dir_y, &BeamBlock::rest_length, &BeamBlock::axial_rigidity,
+                     &BeamBlock::bending_rigidity, &BeamBlock::damping_time, &BeamBlock::inv_area,
+                     &BeamBlock::bending_stress_factor, &BeamBlock::shear_stress_factor})
+    (to.*field)[q] = (from.*field)[m];
+}
+
+void copyOutputs(const BeamBlock& from, int q, BeamBlock& to, int m) {
+  for (auto field : {&BeamBlock::fx, &BeamBlock::fy, &BeamBlock::torque_i, &BeamBlock::torque_j,
+                     &BeamBlock::dissipation_power, &BeamBlock::max_normal, &BeamBlock::min_normal,
+                     &BeamBlock::shear, &BeamBlock::stress_transverse, &BeamBlock::stress_shear,
+                     &BeamBlock::general})
+    (to.*field)[m] = (from.*field)[q];
+}
+
+}  // namespace
+
+// Two passes: the series' range for all (most bonds turn by less than 7 degrees), then the
+// flagged ones again with the reduction (a cut's chip turns a few in a hundred by more), so
+// the others do not pay its division and selects.
+__attribute__((target_clones("avx512f", "avx2", "default")))
+void evaluateUndamagedBlock(BeamBlock& b, int n, double fibre_x, double fibre_y) {
+  evaluateBlockLaw<false>(b, n, fibre_x, fibre_y);
+  int flagged[BeamBlock::kSize];
+  int count = 0;
+  for (int m = 0; m < n; ++m)
+    if (b.general[m] != 0) flagged[count++] = m;
+  if (count == 0) return;
+  BeamBlock side;
+  for (int q = 0; q < count; ++q) copyInputs(b, flagged[q], side, q);
+  evaluateBlockLaw<true>(side, count, fibre_x, fibre_y);
+  for (int q = 0; q < count; ++q) copyOutputs(side, q, b, flagged[q]);
 }
 
 namespace {

@@ -5,7 +5,7 @@
 // bonds barely overlap. Here the loop body is arithmetic only, with no branch, so bonds overlap
 // and the compiler vectorises it. The expressions and their order are evaluateBeamBond's at zero
 // damage, so each output has its bits; a bond whose angles leave the shortcuts' ranges
-// (bondRotationAngle's series, wrapAngle's |x| < 3) is flagged, and its caller evaluates it with
+// (bondRotationAngle's |y| <= x, wrapAngle's |x| < 3) is flagged, and its caller evaluates it with
 // the general form.
 #include <cstdint>
 

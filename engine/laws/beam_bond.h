@@ -45,22 +45,48 @@ inline double wrapAngle(double x) {
   return x - kTwoPi * std::nearbyint(x / kTwoPi);
 }
 
-// atan(t) for |t| <= 1/8: the odd series to t^17, whose truncation is below 3e-18 relative.
-inline double bondRotationSeries(double t) {
-  const double t2 = t * t;
+// atan(u) for |u| <= 1/8: the odd series to u^17, whose truncation is below 3e-18 relative.
+inline double atanSeries(double u) {
+  const double u2 = u * u;
   const double series =
-      -1.0 / 3 + t2 * (1.0 / 5 + t2 * (-1.0 / 7 + t2 * (1.0 / 9 + t2 * (-1.0 / 11 + t2 * (1.0 / 13 +
-      t2 * (-1.0 / 15 + t2 * (1.0 / 17)))))));
-  return std::copysign(t + t * (t2 * series), t);  // copysign: atan2(-0, x) is -0
+      -1.0 / 3 + u2 * (1.0 / 5 + u2 * (-1.0 / 7 + u2 * (1.0 / 9 + u2 * (-1.0 / 11 + u2 * (1.0 / 13 +
+      u2 * (-1.0 / 15 + u2 * (1.0 / 17)))))));
+  return u + u * (u2 * series);
 }
 
-// atan2(y, x) for a bond's rotation from its rest direction. An intact bond turns little, so
-// within |y| <= x / 8 (7.1 degrees) the series replaces the libm call: the result is within
-// 2 ulp of std::atan2 (1 ulp seen; test BondRotationAngle). Larger angles and NaN take
-// std::atan2.
+// atan(k / 8), k = 0 .. 8, as the nearest double and the rest (their sum to ~1e-33).
+inline constexpr double kAtanEighthHi[9] = {
+    0, 0.12435499454676144, 0.24497866312686414, 0.35877067027057225, 0.4636476090008061,
+    0.5585993153435624, 0.6435011087932844, 0.7188299996216245, 0.7853981633974483};
+inline constexpr double kAtanEighthLo[9] = {
+    0, -3.1253241424539383e-18, 1.0698755618734451e-17, -2.4623815582638635e-17,
+    2.2698777452961687e-17, -5.4556305485916264e-18, 1.5834785051444286e-17,
+    -2.1478388444456983e-17, 3.061616997868383e-17};
+
+// The centre of atan's reduction for a = |t| <= 1, as k of k / 8: 0 up to 1/8 (the series on t
+// itself), else the nearest eighth (a tie to the even one), so |a - k/8| <= 1/16 and, as
+// k/8 / 2 <= a <= 2 k/8, a - k/8 is exact. Rounds by adding 2^52 (no floor: SSE2 has none).
+inline double atanEighth(double a) { return a <= 0.125 ? 0.0 : (8 * a + 0x1p52) - 0x1p52; }
+
+// atan(t) for |t| <= 1 from the centre k (atanEighth) and atan(k/8) as hi + lo:
+// atan(k/8) + atan(u), u = (|t| - k/8) / (1 + |t| k/8), |u| <= 1/16 (beam_block.cpp selects the
+// table's entries, so the block and bondRotationAngle share this, bit for bit). At k = 0 it is
+// the series on t (u = |t| exactly, and 0 + (0 + s) = s).
+inline double reducedAtan(double t, double k, double atan_hi, double atan_lo) {
+  const double a = std::abs(t), c = 0.125 * k;
+  const double u = (a - c) / (1 + a * c);
+  return std::copysign(atan_hi + (atan_lo + atanSeries(u)), t);  // copysign: atan2(-0, x) is -0
+}
+
+// atan2(y, x) for a bond's rotation from its rest direction. An intact bond turns by less than
+// 45 degrees, so within |y| <= x the reduction and series replace the libm call (the block
+// vectorises them): the result is within 2 ulp of std::atan2 (test BondRotationAngle). Larger
+// angles and NaN take std::atan2.
 inline double bondRotationAngle(double y, double x) {
-  if (!(std::abs(y) <= 0.125 * x)) return std::atan2(y, x);
-  return bondRotationSeries(y / x);
+  if (!(std::abs(y) <= x)) return std::atan2(y, x);
+  const double t = y / x, k = atanEighth(std::abs(t));
+  const int entry = k >= 0 && k <= 8 ? static_cast<int>(k) : 0;  // NaN (y = x = 0): entry 0, NaN out
+  return reducedAtan(t, k, kAtanEighthHi[entry], kAtanEighthLo[entry]);
 }
 
 // What the law needs of a section, derived once per bond type rather than per bond and step:

@@ -17,11 +17,12 @@ namespace {
 
 bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-// Random bond states: stretch and compression, rotations up to a few radians (the wrap's
-// general branch included), with damping.
+// Random bond states: stretch and compression, bonds turned by up to 69 degrees (beyond the
+// reduction's 45), rotations up to a few radians (the wrap's general branch included), with
+// damping.
 BeamBondInput randomInput(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1, 1);
-  const double d = kFibreDisc, bond_angle = 0.3 * u(rng);
+  const double d = kFibreDisc, bond_angle = 1.2 * u(rng);
   const Vec2 rel = d * (1 + 0.01 * u(rng)) * Vec2(std::cos(bond_angle), std::sin(bond_angle));
   const double theta_scale = u(rng) > 0 ? 0.05 : 8.0;
   return {rel, Vec2(u(rng), u(rng)), theta_scale * u(rng), theta_scale * u(rng),
@@ -64,9 +65,9 @@ TEST(BeamBondFastPath, BlockIsTheGeneralFormAtZeroDamage) {
     evaluateUndamagedBlock(block, n, fibre.x(), fibre.y());
     for (int m = 0; m < n; ++m) {
       const double rotation = std::atan2(cross(in[m].rest_dir, in[m].rel_position), in[m].rest_dir.dot(in[m].rel_position));
-      const bool shortcut = std::abs(std::tan(rotation)) <= 0.124 && std::abs(in[m].theta_i - rotation) < 2.99 &&
+      const bool shortcut = std::abs(std::tan(rotation)) <= 0.99 && std::abs(in[m].theta_i - rotation) < 2.99 &&
                             std::abs(in[m].theta_j - rotation) < 2.99;
-      const bool beyond = std::abs(std::tan(rotation)) > 0.126 || std::abs(in[m].theta_i - rotation) > 3.01 ||
+      const bool beyond = std::abs(std::tan(rotation)) > 1.01 || std::abs(in[m].theta_i - rotation) > 3.01 ||
                           std::abs(in[m].theta_j - rotation) > 3.01;
       if (beyond) {
         ASSERT_NE(block.general[m], 0.0) << m;
@@ -126,32 +127,68 @@ double ulpsApart(double a, double b) {
   return std::abs(a - b) / (std::nextafter(std::abs(b), INFINITY) - std::abs(b));
 }
 
-// Tolerance 2 ulp of atan2's result: 0.5 from the quotient y / x, 0.5 from the last addition,
-// < 0.1 from the truncation and the correction term, and atan2's own rounding.
-TEST(BondRotationAngle, SeriesIsWithinTwoUlpOfAtan2) {
+// Tolerance 2 ulp of atan2's result. Below 1/8: 0.5 from the quotient y / x, 0.5 from the last
+// addition, < 0.1 from the truncation and the correction term. Above, about an eighth c: the
+// quotient's 0.5 ulp, and u = (t - c) / (1 + t c) to 1.5 ulp of u, which weighs at most a third
+// of the result (|u| <= 1/16, atan(t) >= 1/8 - ...), the table's hi + lo to 2^-106, the sums'
+// two roundings; and atan2's own rounding. Against the long-double atan2l the bound is 1.5 ulp
+// (1 seen; without the table's lo part 2).
+TEST(BondRotationAngle, ReductionIsWithinTwoUlpOfAtan2) {
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> u(-1, 1);
-  const double edge = std::atan(0.125);
-  double worst = 0;
-  for (int n = 0; n < 200000; ++n) {
-    // Angles over the series' range, crowded at its edge and near zero, with |(x, y)| != 1.
-    double angle = edge * u(rng);
-    if (n % 3 == 1) angle *= 1e-6;
-    if (n % 3 == 2) angle = std::copysign(edge * (1 - 1e-4 * std::abs(u(rng))), angle);
-    const double scale = 1 + 1e-2 * u(rng);
+  double worst = 0, worst_exact = 0;
+  int by_centre[9] = {};
+  for (int n = 0; n < 400000; ++n) {
+    // tan of the angle over the range, crowded at its edges (1/8, the centres' ties, 1) and
+    // near zero, with |(x, y)| != 1.
+    double t = u(rng);
+    if (n % 4 == 1) t *= 1e-6;
+    if (n % 4 == 2) t = std::copysign(0.125 * (1 + 1e-4 * u(rng)), t);
+    if (n % 4 == 3) t = std::copysign(std::min(1.0, (1 + 2 * (n / 4 % 8)) / 16.0 * (1 + 1e-9 * u(rng))), t);
+    const double angle = std::atan(t), scale = 1 + 1e-2 * u(rng);
     const double y = scale * std::sin(angle), x = scale * std::cos(angle);
+    if (!(std::abs(y) <= x)) continue;
+    const double k = atanEighth(std::abs(y / x));
+    ASSERT_TRUE(k >= 0 && k <= 8 && k == std::floor(k)) << t;
+    ++by_centre[static_cast<int>(k)];
     worst = std::max(worst, ulpsApart(bondRotationAngle(y, x), std::atan2(y, x)));
+    const double exact = static_cast<double>(atan2l(static_cast<long double>(y), static_cast<long double>(x)));
+    worst_exact = std::max(worst_exact, ulpsApart(bondRotationAngle(y, x), exact));
   }
   EXPECT_LE(worst, 2.0);
+  EXPECT_LE(worst_exact, 1.5);
   EXPECT_GT(worst, 0.0);  // the series is in use (not atan2 itself)
+  for (int k = 0; k <= 8; ++k) EXPECT_GT(by_centre[k], 1000) << "centre " << k << "/8 seldom reached";
 }
 
-TEST(BondRotationAngle, OutsideTheSeriesRangeItIsAtan2) {
+// The reduction's centre is an eighth within 1/16, and at most 1/8 the series on t itself,
+// whose result is then the plain series' bit for bit.
+TEST(BondRotationAngle, CentreIsTheNearestEighth) {
+  std::mt19937_64 rng(10);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int n = 0; n < 100000; ++n) {
+    const double a = u(rng), k = atanEighth(a);
+    if (a <= 0.125) {
+      ASSERT_EQ(k, 0.0);
+      ASSERT_TRUE(sameBits(reducedAtan(-a, k, 0, 0), -atanSeries(a))) << a;
+      continue;
+    }
+    ASSERT_LE(std::abs(a - k / 8), 1.0 / 16) << a;
+    ASSERT_TRUE(k / 16 <= a && a <= k / 4) << a;  // so a - k/8 is exact (Sterbenz)
+  }
+  EXPECT_EQ(atanEighth(0.125), 0.0);
+  EXPECT_EQ(atanEighth(1.0), 8.0);
+  EXPECT_EQ(atanEighth(std::nextafter(0.125, 1.0)), 1.0);
+  EXPECT_TRUE(sameBits(bondRotationAngle(-0.0, 1.0), -0.0));
+  EXPECT_TRUE(sameBits(bondRotationAngle(1.0, 1.0), std::atan2(1.0, 1.0)));
+}
+
+TEST(BondRotationAngle, OutsideTheReductionsRangeItIsAtan2) {
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> u(-M_PI, M_PI);
   for (int n = 0; n < 20000; ++n) {
     const double angle = u(rng);
-    if (std::abs(std::tan(angle)) <= 0.126 && std::cos(angle) > 0) continue;
+    if (std::abs(std::tan(angle)) <= 1.01 && std::cos(angle) > 0) continue;
     const double y = std::sin(angle), x = std::cos(angle);
     ASSERT_TRUE(sameBits(bondRotationAngle(y, x), std::atan2(y, x))) << angle;
   }
