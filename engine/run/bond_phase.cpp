@@ -267,28 +267,73 @@ void Simulation::bondLoop(int t, int threads) {
                                              w_.fibre_direction);
       addBond(r.force_on_j.x(), r.force_on_j.y(), r.torque_i, r.torque_j, r.dissipation_power, stress);
     };
+    // The i ends of consecutive bonds of one disc (the bonds are sorted by i) add in registers:
+    // the same additions in the same order, stored when the disc changes, before a bond out of
+    // the block and at the block's end. A bond's j is never the disc held (j != i).
+    std::int32_t run_disc = -1;
+    double run_fx = 0, run_fy = 0, run_torque = 0, run_dissipated = 0, run_transverse = 0, run_shear = 0;
+    const auto storeRun = [&] {
+      if (run_disc < 0) return;
+      sum_fx[run_disc] = run_fx;
+      sum_fy[run_disc] = run_fy;
+      sum_torque[run_disc] = run_torque;
+      sum_dissipated[run_disc] = run_dissipated;
+      if (kStress) {
+        sum_transverse[run_disc] = run_transverse;
+        sum_shear[run_disc] = run_shear;
+      }
+      run_disc = -1;
+    };
+    const auto startRun = [&](std::int32_t q) {
+      run_disc = q;
+      run_fx = sum_fx[q];
+      run_fy = sum_fy[q];
+      run_torque = sum_torque[q];
+      run_dissipated = sum_dissipated[q];
+      if (kStress) {
+        run_transverse = sum_transverse[q];
+        run_shear = sum_shear[q];
+      }
+    };
+    const auto addToRun = [&](double fx, double fy, double torque, double dissipated, const FibreFrameStress& stress) {
+      run_fx += fx;
+      run_fy += fy;
+      run_torque += torque;
+      run_dissipated += dissipated;
+      if (kStress) {
+        run_transverse += stress.transverse;
+        run_shear += stress.shear;
+      }
+    };
     // Quiet bonds with plain ends, in runs between the others: the block's outputs into the
     // awake ends' sums (in bond order), and the peak index where it grows.
     for (int m = 0; m < n; ++m) {
       const std::int8_t ends = plain_ends[m];
       if (ends == 0 || block.quiet[m] == 0) {
+        storeRun();
         outOfBlock(m);
         continue;
       }
       const std::int32_t k = block_bonds[m], i = bond_i[k], j = bond_j[k];
+      const bool i_awake = !partial || (ends & kEndI);
+      if (i != run_disc) {
+        storeRun();
+        if (i_awake) startRun(i);
+      }
       if (block.index[m] > block.peak[m]) peak[k] = block.index[m];
       const double fx = block.fx[m], fy = block.fy[m], power = block.dissipation_power[m];
       const FibreFrameStress stress{kStress ? block.stress_transverse[m] : 0.0, kStress ? block.stress_shear[m] : 0.0};
       if (!partial || ends == (kEndI | kEndJ)) {
         const double dissipated = 0.5 * power * dt;
-        addToSums(i, -fx, -fy, block.torque_i[m], dissipated, stress);
+        addToRun(-fx, -fy, block.torque_i[m], dissipated, stress);
         addToSums(j, fx, fy, block.torque_j[m], dissipated, stress);
       } else if (ends == kEndI) {  // next to a sleeping disc the awake one books the whole
-        addToSums(i, -fx, -fy, block.torque_i[m], power * dt, stress);
+        addToRun(-fx, -fy, block.torque_i[m], power * dt, stress);
       } else {
         addToSums(j, fx, fy, block.torque_j[m], power * dt, stress);
       }
     }
+    storeRun();
   }
 }
 
