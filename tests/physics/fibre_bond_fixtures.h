@@ -3,10 +3,21 @@
 // motion (both clamped, the second with a set velocity), so the bond's strain is known exactly
 // in time and the step of each failure event is predictable.
 #include "engine/run/simulation.h"
+#include "engine/run/time_step.h"
 
 namespace chipdem {
 
 inline constexpr double kFibreDisc = 7e-6, kFibreDensity = 1760;
+
+// For a few free discs of diameter d: a fifth of the critical time step, a skin of d / 10 and
+// any overlap allowed.
+inline SimulationParams fewDiscParams(const World& w, double d) {
+  SimulationParams params;
+  params.time_step = 0.2 * criticalTimeStep(w).time_step;
+  params.skin = 0.1 * d;
+  params.max_overlap_fraction = 1;
+  return params;
+}
 
 // A bond of square section d x d between discs of diameter d, SI.
 inline BeamSection squareSection(double modulus, double d, double tensile, double shear,

@@ -73,10 +73,7 @@ Balance balanceOf(const ParticleArrays& p) {
 void expectBalanced(const std::vector<double>& turned_deg, int seed) {
   std::mt19937_64 rng(seed);
   World w = star(turned_deg, rng);
-  SimulationParams params;
-  params.time_step = 0.2 * criticalTimeStep(w).time_step;
-  params.skin = 0.1 * kD;
-  params.max_overlap_fraction = 1;
+  const SimulationParams params = fewDiscParams(w, kD);
   omp_set_num_threads(1);
   Simulation sim(w, params);
   sim.step();

@@ -56,10 +56,7 @@ TEST(CrackContact, CompressiveFailureHandsOnTheBondsEnergy) {
   w.particles.vx[0] = 0.5 * closing;
   w.particles.vx[1] = -0.5 * closing;
   const double energy = 0.5 * m_eq * closing * closing + 0.5 * k_bond * delta0 * delta0;
-  SimulationParams params;
-  params.time_step = 0.2 * criticalTimeStep(w).time_step;
-  params.skin = 0.1 * kD;
-  params.max_overlap_fraction = 1;
+  const SimulationParams params = fewDiscParams(w, kD);
   omp_set_num_threads(1);  // two discs: threads would only add barriers
   Simulation sim(w, params);
   for (int k = 0; k < 8000; ++k) sim.step();  // a half period of the soft spring: ~3,800
@@ -87,10 +84,7 @@ TEST(CrackContact, ThePairJoinsTheContactListInTheStepItsBondBreaks) {
   const double closing = std::sqrt(k_bond * (1.05 * 1.05 - 0.9 * 0.9) * knee * knee / m_eq);
   w.particles.vx[0] = 0.5 * closing;
   w.particles.vx[1] = -0.5 * closing;
-  SimulationParams params;
-  params.time_step = 0.2 * criticalTimeStep(w).time_step;
-  params.skin = 0.1 * kD;
-  params.max_overlap_fraction = 1;
+  const SimulationParams params = fewDiscParams(w, kD);
   omp_set_num_threads(1);
   Simulation sim(w, params);
   int steps = 0;
