@@ -1,9 +1,9 @@
 #include "engine/laws/beam_block.h"
 
-#include "engine/laws/beam_bond.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "engine/laws/beam_bond.h"
 
 namespace chipdem {
 
@@ -81,7 +81,7 @@ template <bool kTurned>
   }
 }
 
-// Copies bond m's law inputs (to) or outputs (back) between a block and a side block.
+// Bond m's law inputs into place q of a side block; copyOutputs brings q's outputs back to m.
 void copyInputs(const BeamBlock& from, int m, BeamBlock& to, int q) {
   for (auto field : {&BeamBlock::rx, &BeamBlock::ry, &BeamBlock::vx, &BeamBlock::vy, &BeamBlock::theta_i,
                      &BeamBlock::theta_j, &BeamBlock::omega_i, &BeamBlock::omega_j, &BeamBlock::dir_x,

@@ -78,8 +78,8 @@ inline double reducedAtan(double t, double k, double atan_hi, double atan_lo) {
   return std::copysign(atan_hi + (atan_lo + atanSeries(u)), t);  // copysign: atan2(-0, x) is -0
 }
 
-// atan2(y, x) for a bond's rotation from its rest direction. An intact bond turns by less than
-// 45 degrees, so within |y| <= x the reduction and series replace the libm call (the block
+// atan2(y, x) for a bond's rotation from its rest direction. Intact bonds seldom turn by more
+// than 45 degrees, so within |y| <= x the reduction and series replace the libm call (the block
 // vectorises them): the result is within 2 ulp of std::atan2 (test BondRotationAngle). Larger
 // angles and NaN take std::atan2.
 inline double bondRotationAngle(double y, double x) {
