@@ -246,7 +246,7 @@ struct Measure {
 Measure measure(const std::vector<Disc>& discs) {
   Measure m;
   m.n = static_cast<long>(discs.size());
-  std::vector<double> x(m.n), y(m.n), r(m.n);
+  chipdem::StaggeredVector<double> x(m.n), y(m.n), r(m.n);
   for (long k = 0; k < m.n; ++k) {
     const Disc& q = discs[k];
     x[k] = q.x, y[k] = q.y, r[k] = q.radius;

@@ -5,15 +5,15 @@
 
 namespace chipdem {
 
-bool withinCutoff(const std::vector<double>& x, const std::vector<double>& y,
-                  const std::vector<double>& r, std::int32_t a, std::int32_t b, double extra) {
+bool withinCutoff(const StaggeredVector<double>& x, const StaggeredVector<double>& y,
+                  const StaggeredVector<double>& r, std::int32_t a, std::int32_t b, double extra) {
   const double dx = x[b] - x[a], dy = y[b] - y[a];
   const double reach = r[a] + r[b] + extra;
   return dx * dx + dy * dy < reach * reach;
 }
 
-void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
-                     const std::vector<double>& radius, double cutoff_extra) {
+void CellGrid::build(const StaggeredVector<double>& x, const StaggeredVector<double>& y,
+                     const StaggeredVector<double>& radius, double cutoff_extra) {
   x_ = &x;
   y_ = &y;
   radius_ = &radius;
@@ -62,9 +62,9 @@ void CellGrid::neighboursAbove(std::int32_t p, std::vector<std::int32_t>& found)
   std::sort(found.begin(), found.end());
 }
 
-std::vector<CandidatePair> findPairsLinkedCell(const std::vector<double>& x,
-                                               const std::vector<double>& y,
-                                               const std::vector<double>& radius,
+std::vector<CandidatePair> findPairsLinkedCell(const StaggeredVector<double>& x,
+                                               const StaggeredVector<double>& y,
+                                               const StaggeredVector<double>& radius,
                                                double cutoff_extra, const PairFilter& keep) {
   std::vector<CandidatePair> pairs;
   CellGrid grid;
@@ -75,9 +75,9 @@ std::vector<CandidatePair> findPairsLinkedCell(const std::vector<double>& x,
   return pairs;
 }
 
-std::vector<CandidatePair> findPairsBruteForce(const std::vector<double>& x,
-                                               const std::vector<double>& y,
-                                               const std::vector<double>& radius,
+std::vector<CandidatePair> findPairsBruteForce(const StaggeredVector<double>& x,
+                                               const StaggeredVector<double>& y,
+                                               const StaggeredVector<double>& radius,
                                                double cutoff_extra) {
   std::vector<CandidatePair> pairs;
   const auto n = static_cast<std::int32_t>(x.size());

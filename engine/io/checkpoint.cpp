@@ -97,8 +97,8 @@ void forEachScalar(World& w, SimulationState& s, RunLoopState& r, F&& f) {
 
 struct Checksum {
   std::uint64_t h = 1469598103934665603ull;
-  template <class T>
-  void operator()(const char* name, const std::vector<T>& v) {
+  template <class T, class Allocator>
+  void operator()(const char* name, const std::vector<T, Allocator>& v) {
     h = fnv1a(name, std::char_traits<char>::length(name), h);
     const std::uint64_t n = v.size();
     h = fnv1a(&n, sizeof n, h);
@@ -272,7 +272,7 @@ void readCheckpointState(const std::string& path, World& w, SimulationState& s,
       if (p.rfind("bonds/", 0) == 0 && data.size() != m)
         bad(path, p + " has " + std::to_string(data.size()) + " entries, the scene has " +
                       std::to_string(m) + " bonds (a checkpoint of another scene?)");
-      v = std::move(data);
+      v.assign(data.begin(), data.end());
     });
     Handle state(h5::check(H5Gopen2(file, "state", H5P_DEFAULT), "open group state"), H5Gclose);
     forEachScalar(w, s, r, [&](const char* name, auto& v) {

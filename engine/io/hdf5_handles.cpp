@@ -76,22 +76,22 @@ void writeString(hid_t parent, const std::string& name, const std::string& value
 }
 
 template <class T>
-void writeDataset(hid_t parent, const std::string& name, const std::vector<T>& data,
+void writeDataset(hid_t parent, const std::string& name, const T* data, std::size_t size,
                   std::size_t columns) {
-  const hsize_t dims[2] = {data.size() / columns, columns};
+  const hsize_t dims[2] = {size / columns, columns};
   Handle space(check(H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr), "create dataspace"),
                H5Sclose);
   Handle d(check(H5Dcreate2(parent, name.c_str(), nativeType<T>(), space, H5P_DEFAULT,
                             H5P_DEFAULT, H5P_DEFAULT),
                  "create dataset " + name),
            H5Dclose);
-  if (!data.empty())
-    check(H5Dwrite(d, nativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write", name);
+  if (size != 0)
+    check(H5Dwrite(d, nativeType<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write", name);
 }
-template void writeDataset<double>(hid_t, const std::string&, const std::vector<double>&, std::size_t);
-template void writeDataset<float>(hid_t, const std::string&, const std::vector<float>&, std::size_t);
-template void writeDataset<std::int32_t>(hid_t, const std::string&, const std::vector<std::int32_t>&, std::size_t);
-template void writeDataset<std::uint8_t>(hid_t, const std::string&, const std::vector<std::uint8_t>&, std::size_t);
+template void writeDataset<double>(hid_t, const std::string&, const double*, std::size_t, std::size_t);
+template void writeDataset<float>(hid_t, const std::string&, const float*, std::size_t, std::size_t);
+template void writeDataset<std::int32_t>(hid_t, const std::string&, const std::int32_t*, std::size_t, std::size_t);
+template void writeDataset<std::uint8_t>(hid_t, const std::string&, const std::uint8_t*, std::size_t, std::size_t);
 
 void createExtendible(hid_t parent, const std::string& name) {
   const hsize_t dims[1] = {0}, max_dims[1] = {H5S_UNLIMITED}, chunk[1] = {1024};

@@ -49,8 +49,13 @@ void writeAttribute(hid_t obj, const std::string& name, const std::string& value
 void writeAttribute(hid_t obj, const std::string& name, const std::vector<double>& values);
 void writeString(hid_t parent, const std::string& name, const std::string& value);
 template <class T>
-void writeDataset(hid_t parent, const std::string& name, const std::vector<T>& data,
+void writeDataset(hid_t parent, const std::string& name, const T* data, std::size_t size,
                   std::size_t columns = 1);
+template <class T, class Allocator>
+void writeDataset(hid_t parent, const std::string& name, const std::vector<T, Allocator>& data,
+                  std::size_t columns = 1) {
+  writeDataset(parent, name, data.data(), data.size(), columns);
+}
 // 1-D extendible f64 dataset, chunked; appendDoubles grows it.
 void createExtendible(hid_t parent, const std::string& name);
 void appendDoubles(hid_t parent, const std::string& name, const std::vector<double>& values);

@@ -1,9 +1,12 @@
 #pragma once
-// Bonds (cohesive beams between particle centres), one array per property.
+// Bonds (cohesive beams between particle centres), one array per property (staggered:
+// staggered_allocator.h).
 #include <array>
 #include <cstdint>
 #include <limits>
 #include <vector>
+
+#include "engine/model/staggered_allocator.h"
 
 namespace chipdem {
 
@@ -42,17 +45,17 @@ struct BeamSection {
 };
 
 struct BondArrays {
-  std::vector<std::int32_t> i, j;
-  std::vector<std::uint8_t> type;       // BondType
+  StaggeredVector<std::int32_t> i, j;
+  StaggeredVector<std::uint8_t> type;           // BondType
   // The rest geometry: few distinct ones in a lattice (a length and three directions per bond
   // type), so each bond holds an index into a table of them (4 B instead of 24).
   struct RestGeometry {
     double length;        // m
     double dir_x, dir_y;  // unit vector i -> j at t = 0
   };
-  std::vector<std::int32_t> rest_geometry;   // by bond
-  std::vector<RestGeometry> rest_geometries;  // the distinct ones
-  std::vector<std::uint8_t> broken;     // 1 once failed (irreversible)
+  StaggeredVector<std::int32_t> rest_geometry;  // by bond
+  std::vector<RestGeometry> rest_geometries;    // the distinct ones
+  StaggeredVector<std::uint8_t> broken;         // 1 once failed (irreversible)
   // The failures in the order they happened (by step, then by bond): few bonds break, so the
   // mode and time are kept per failure, not per bond.
   std::vector<std::int32_t> failed_bond;
@@ -60,7 +63,7 @@ struct BondArrays {
   std::vector<double> failed_time;        // s
   // Softening: the largest failure index reached so far (1 = strength reached; damage grows
   // beyond it). The energy the damage dissipates is summed per step (Simulation).
-  std::vector<double> peak_failure_index;
+  StaggeredVector<double> peak_failure_index;
   // Nothing per bond is written for the rest of the step: the bond phase adds its forces,
   // torques, damping and disc-stress terms straight into the discs' sums, and the frames
   // evaluate the bond stress again (engine/run/bond_state.h).

@@ -1,7 +1,10 @@
 #pragma once
-// Particle state, one array per property (structure of arrays). SI units throughout.
+// Particle state, one array per property (structure of arrays; staggered_allocator.h says why
+// each starts on its own cache line of a page). SI units throughout.
 #include <cstdint>
 #include <vector>
+
+#include "engine/model/staggered_allocator.h"
 
 namespace chipdem {
 
@@ -13,13 +16,13 @@ inline constexpr std::uint8_t kLeftDomain = 2;
 
 struct ParticleArrays {
   // Kinematics.
-  std::vector<double> x, y;            // m
-  std::vector<double> vx, vy;          // m/s
-  std::vector<double> rotation;        // rad, since t = 0
-  std::vector<double> omega;           // rad/s
+  StaggeredVector<double> x, y;                 // m
+  StaggeredVector<double> vx, vy;               // m/s
+  StaggeredVector<double> rotation;             // rad, since t = 0
+  StaggeredVector<double> omega;                // rad/s
   // Forces gathered in the current step.
-  std::vector<double> fx, fy;          // N
-  std::vector<double> torque;          // N m
+  StaggeredVector<double> fx, fy;               // N
+  StaggeredVector<double> torque;               // N m
   // External loads (tests, virtual material tests), by disc ascending: few discs carry one,
   // and three dense arrays cost 24 B per disc (and a scan of them every step).
   struct ExternalLoad {
@@ -28,24 +31,24 @@ struct ParticleArrays {
   };
   std::vector<ExternalLoad> external_loads;
   // Static properties.
-  std::vector<double> radius;          // m
-  std::vector<double> mass;            // kg (mass scaling included)
-  std::vector<double> inv_mass;        // 1/kg, 0 when clamped
-  std::vector<double> inv_inertia;     // 1/(kg m^2), 0 when clamped
-  std::vector<std::uint8_t> kind;      // ParticleKind
-  std::vector<std::uint8_t> clamped;   // 1: held fixed
-  std::vector<std::uint8_t> asleep;    // 1: frozen far-field disc (engine/run/sleep.h);
-                                       // kLeftDomain: gone through the outflow boundary
+  StaggeredVector<double> radius;               // m
+  StaggeredVector<double> mass;                 // kg (mass scaling included)
+  StaggeredVector<double> inv_mass;             // 1/kg, 0 when clamped
+  StaggeredVector<double> inv_inertia;          // 1/(kg m^2), 0 when clamped
+  StaggeredVector<std::uint8_t> kind;           // ParticleKind
+  StaggeredVector<std::uint8_t> clamped;        // 1: held fixed
+  StaggeredVector<std::uint8_t> asleep;         // 1: frozen far-field disc (engine/run/sleep.h);
+                                                // kLeftDomain: gone through the outflow boundary
   // Traction of the disc's virial stress on the fibre-parallel plane, Pa, tension positive:
   // sigma_22 across it and tau_12 along the fibres (engine/run/disc_stress.h, hashin_failure.h).
   // Computed only when a bond type fails on it, else 0; the failure rule needs nothing else.
-  std::vector<double> fibre_plane_normal_stress, fibre_plane_shear_stress;
+  StaggeredVector<double> fibre_plane_normal_stress, fibre_plane_shear_stress;
   // Damage bookkeeping.
-  std::vector<std::uint8_t> bonds_initial;
-  std::vector<std::uint8_t> bonds_broken;
+  StaggeredVector<std::uint8_t> bonds_initial;
+  StaggeredVector<std::uint8_t> bonds_broken;
   // Per-particle energy accounts (deterministic: summed in index order when sampled).
-  std::vector<double> damping_dissipated;   // J
-  std::vector<double> friction_dissipated;  // J
+  StaggeredVector<double> damping_dissipated;   // J
+  StaggeredVector<double> friction_dissipated;  // J
 
   std::size_t size() const { return x.size(); }
 

@@ -61,7 +61,7 @@ inline FibreFrameStress bondFibrePlaneStress(const ParticleArrays& p, std::int32
   const double wi = p.clamped[i] ? 0.0 : 1.0, wj = p.clamped[j] ? 0.0 : 1.0;
   if (wi + wj == 0) return {0, 0};
   const double inv = wi + wj == 2 ? 0.5 : 1.0;  // 1 / (wi + wj) without the divider
-  auto mean = [&](const std::vector<double>& v) { return (wi * v[i] + wj * v[j]) * inv; };
+  auto mean = [&](const auto& v) { return (wi * v[i] + wj * v[j]) * inv; };
   return {mean(p.fibre_plane_normal_stress), mean(p.fibre_plane_shear_stress)};
 }
 

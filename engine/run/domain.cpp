@@ -37,7 +37,7 @@ double recoilSpeed(const BeamSection& s, double rest_length, double disc_mass) {
 
 double ejectionSpeedBound(const World& w, double cutting_speed) {
   const BondArrays& b = w.bonds;
-  const std::vector<double>& m = w.particles.mass;
+  const auto& m = w.particles.mass;
   double recoil = 0;
   for (std::size_t k = 0; k < b.size(); ++k)
     recoil = std::max(recoil, recoilSpeed(b.sections[b.type[k]], b.rest(k).length,

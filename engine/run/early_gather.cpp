@@ -12,7 +12,7 @@
 namespace chipdem {
 
 void Simulation::rebuildReaches() {
-  const auto prefixMax = [](const std::vector<std::int32_t>& j, std::vector<std::int32_t>& reach) {
+  const auto prefixMax = [](const auto& j, std::vector<std::int32_t>& reach) {
     reach.resize(j.size());
     std::int32_t most = -1;
     for (std::size_t k = 0; k < j.size(); ++k) reach[k] = most = std::max(most, j[k]);

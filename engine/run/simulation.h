@@ -49,7 +49,7 @@ inline constexpr std::array<const char*, 8> kStepPhases = {
 struct SimulationState {
   double time = 0;
   long steps = 0, list_builds = 0;
-  std::vector<double> x_at_build, y_at_build;
+  StaggeredVector<double> x_at_build, y_at_build;
   double fracture_dissipated = 0, tool_work = 0, external_work = 0;
   double tool_friction_dissipated = 0, tool_damping_dissipated = 0;
   long active_particle_steps = 0;
@@ -190,7 +190,7 @@ class Simulation {
   double time_ = 0;
   long steps_ = 0;
   long list_builds_ = 0;
-  std::vector<double> x_at_build_, y_at_build_;
+  StaggeredVector<double> x_at_build_, y_at_build_;
   std::vector<BrokenBondEvent> last_broken_;
   struct BreakRecord {
     std::int32_t bond;
@@ -250,7 +250,7 @@ class Simulation {
   std::vector<SharedContactTerm> joined_terms_;
   // The bonds' terms of each disc's fibre-plane traction times its volume, N m (only when
   // disc_stress_); the gather adds the contacts' and the tool's, divides and zeroes them.
-  std::vector<double> bond_stress_transverse_, bond_stress_shear_;
+  StaggeredVector<double> bond_stress_transverse_, bond_stress_shear_;
   double tool_overlap_excess_ = 0;  // m
   // Per tool candidate, this step: its terms of the tool's sums (engine/run/tool_phase.cpp).
   struct ToolTerms {

@@ -42,8 +42,8 @@ SleepController::SleepController(const World& w, const SleepParams& s, double ti
   tool_travel_ = w.tool.velocity.norm() * time_step * interval_;
 }
 
-bool SleepController::pass(World& w, const std::vector<double>& x_at_build,
-                           const std::vector<double>& y_at_build, double& sleeping_max_disp_sq) {
+bool SleepController::pass(World& w, const StaggeredVector<double>& x_at_build,
+                           const StaggeredVector<double>& y_at_build, double& sleeping_max_disp_sq) {
   ParticleArrays& p = w.particles;
   const std::size_t n = p.size();
   sleeping_max_disp_sq = 0;

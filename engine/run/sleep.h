@@ -42,7 +42,7 @@ class SleepController {
   // force zeroed and its kinetic energy booked as damping (so the energy balance holds).
   // Returns true when any disc changed state. `sleeping_max_disp_sq` receives the largest
   // squared displacement since the last list build among the sleeping discs.
-  bool pass(World& w, const std::vector<double>& x_at_build, const std::vector<double>& y_at_build,
+  bool pass(World& w, const StaggeredVector<double>& x_at_build, const StaggeredVector<double>& y_at_build,
             double& sleeping_max_disp_sq);
 
  private:

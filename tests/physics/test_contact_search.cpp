@@ -9,7 +9,7 @@ namespace chipdem {
 namespace {
 
 struct Packing {
-  std::vector<double> x, y, r;
+  chipdem::StaggeredVector<double> x, y, r;
 };
 
 Packing randomPacking(int n, double box, double r_lo, double r_hi, unsigned seed) {

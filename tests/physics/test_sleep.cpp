@@ -61,7 +61,7 @@ double speedOf(const ParticleArrays& p, std::size_t i) {
 
 TEST(Sleep, RestingLatticeFallsAsleepAndStaysExactlyAtRest) {
   Bar bar = makeBar(true);
-  const std::vector<double> x0 = bar.world.particles.x, y0 = bar.world.particles.y;
+  const auto x0 = bar.world.particles.x, y0 = bar.world.particles.y;
   Simulation sim(bar.world, bar.params);
   for (int s = 0; s < 200; ++s) sim.step();
   const ParticleArrays& p = bar.world.particles;
@@ -127,7 +127,7 @@ TEST(Sleep, ImpactWaveWakesDiscsBeforeItArrivesAndMovesThemAsWithoutSleep) {
   // the speed threshold, and no bond fails.
   loadLeftEnd(off.world, 1e-3);
   loadLeftEnd(on.world, 1e-3);
-  const std::vector<double> x0 = off.world.particles.x, y0 = off.world.particles.y;
+  const auto x0 = off.world.particles.x, y0 = off.world.particles.y;
   Simulation a(off.world, off.params), b(on.world, on.params);
   const double v_th = on.params.sleep.speed_threshold;
   const ParticleArrays& pa = off.world.particles;
