@@ -35,3 +35,7 @@ target_link_libraries(chipdem_bench_cut PRIVATE engine benchmark::benchmark Open
 # The OpenMP team's fork + join and barrier costs (what bounds two threads on a small step).
 add_executable(chipdem_bench_team bench_team.cpp)
 target_link_libraries(chipdem_bench_team PRIVATE engine benchmark::benchmark OpenMP::OpenMP_CXX)
+
+# The block kernels alone, in L1: the arithmetic floor of the bond phase.
+add_executable(chipdem_bench_block bench_block.cpp)
+target_link_libraries(chipdem_bench_block PRIVATE engine benchmark::benchmark)
