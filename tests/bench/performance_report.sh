@@ -1,6 +1,7 @@
 # bench/performance-report's table from kept benchmark outputs (--from): the figures it reads
 # out of each benchmark's text, the goals it judges met, and its rows when outputs are missing
-# or LAMMPS gives other physics. The sample is a real run of the whole report (session 9).
+# or LAMMPS gives other physics. The sample is a real run of the whole report (session 9), with
+# block.txt from session 12 (the block kernels' benchmark, added then).
 # $1: the source tree, $2: a scratch folder.
 SOURCE=$1
 # The CLI tests' helpers (fail, finish) and scratch folder; no chipdem binary is needed here.
@@ -21,16 +22,18 @@ has "far cores: 1.81x (5 rounds; 2 threads / 2 copies 0.91); near cores: no roun
 has "1.86x (83.9 ns on 1 thread" "two threads, 10^6 discs"
 has "587 B per particle-step" "the step's traffic"
 has "48.8 GB/s on 1 thread, 92.1 on 2; the step draws 14 % on 1 thread, 14 % on 2 | no" "share of the bandwidth"
+has "7.18509 ns per bond: 21.5 ns per particle-step at 3.00 bonds per disc; the whole step's traffic at 1 thread's bandwidth takes 12.0 ns" "the block kernels' floor"
 rows=$(grep -c '^| [a-z]' "$WORK/table.md")
-[ "$rows" -eq 9 ] || fail "the sample's table has $rows rows, expected 9 (the header and 8 goals)"
+[ "$rows" -eq 10 ] || fail "the sample's table has $rows rows, expected 10 (the header, 8 goals and the kernels' floor)"
 
 # Outputs missing: every row still there, its figure and verdict unknown, not judged.
 partial="$WORK/partial"
 cp -r "$sample" "$partial"
-rm "$partial/lammps.txt" "$partial/traffic-totals.txt" "$partial/pairs-fine.txt"
+rm "$partial/lammps.txt" "$partial/traffic-totals.txt" "$partial/pairs-fine.txt" "$partial/block.txt"
 report "$partial" || fail "the table without some outputs: exit $?"
 has "| no result | ? |" "LAMMPS without its output"
 has "? B per particle-step" "the traffic without its output"
+has "? ns per bond: ? ns per particle-step; the whole step's traffic at 1 thread's bandwidth takes ? ns" "the kernels without their output"
 has "far cores: no result; near cores: no result | far: ?, near: ?" "fine without its output"
 has "368 B at 10^5, 324 B at 10^6 | yes" "the rows whose outputs are there"
 
