@@ -37,6 +37,13 @@ has "? ns per bond: ? ns per particle-step; the whole step's traffic at 1 thread
 has "far cores: no result; near cores: no result | far: ?, near: ?" "fine without its output"
 has "368 B at 10^5, 324 B at 10^6 | yes" "the rows whose outputs are there"
 
+# Two runs on 2 threads at 10^6 discs: the faster one is the figure, as on 1 thread.
+twice="$WORK/twice"
+cp -r "$sample" "$twice"
+sed 's/45.1 ns\/particle-step/52.7 ns\/particle-step/' "$sample/scaling-1000000-2.txt" >> "$twice/scaling-1000000-2.txt"
+report "$twice" || fail "the table with two runs on 2 threads: exit $?"
+has "/ 45.1 ns on 2, the faster of 2 run(s)) | yes" "the faster of two runs on 2 threads"
+
 # LAMMPS's physics differ at one size: no ratio claimed there, so the goal is not met.
 differ="$WORK/differ"
 cp -r "$sample" "$differ"
