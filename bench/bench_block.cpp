@@ -3,9 +3,9 @@
 //   ./build/bench/chipdem_bench_block
 //   BM_BlockLaw: evaluateUndamagedBlock; BM_BlockKernels: selectTypeConstants, the law and
 //   screenBlockFailures, as the bond phase calls them for each block.
-// Counter ns_per_bond. Times the bonds per disc (3.0 in the lattice), it is the floor of the
+// Counter time_per_bond. Times the bonds per disc (3.0 in the lattice), it is the floor of the
 // bond phase's cost per particle-step that no layout of the gathers and sums can go below
-// (docs/performance.md, Session 12).
+// (docs/performance.md, Session 12; bench/performance-report reads BM_BlockKernels' median).
 #include <benchmark/benchmark.h>
 
 #include <cmath>

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/model/staggered_allocator.h"
 #include "engine/run/world.h"
 
 namespace chipdem {
