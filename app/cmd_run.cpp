@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
@@ -34,6 +35,7 @@ struct RunArgs {
   std::string scene_file, out_dir, preset, resume_dir;
   std::vector<std::string> sets;
   bool print_scene = false, list_models = false, render = false, quiet = false;
+  bool phase_times = false;
   int threads = 0;
 };
 
@@ -183,6 +185,7 @@ int runCommand(const RunArgs& a) {
   opt.resolved_scene_toml = resolved;
   opt.show_progress = !a.quiet && isatty(STDERR_FILENO);
   opt.stop_requested = &installStopSignals();
+  opt.phase_times = a.phase_times;
   if (!a.quiet) opt.info = [](const std::string& s) { std::cout << s << std::endl; };
   RunOutcome outcome;
   try {
@@ -202,6 +205,16 @@ int runCommand(const RunArgs& a) {
     return kExitBadInput;
   }
   if (!a.quiet) printSummary(outcome);
+  if (a.phase_times) {
+    const std::string path = (std::filesystem::path(out_dir) / "phase_times.csv").string();
+    try {
+      writePhaseTimesCsv(outcome.phase_times, path);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "chipdem run: " << e.what() << "\n";
+      return kExitIoError;
+    }
+    if (!a.quiet) std::cout << formatPhaseTimes(outcome.phase_times) << "(also in " << path << ")\n";
+  }
   if (outcome.summary.status == RunStatus::Failed)
     std::cerr << "chipdem run: " << outcome.summary.message << "\n";
 #ifdef CHIPDEM_HAVE_RENDER
@@ -232,6 +245,8 @@ CommandAction registerRunCommand(CLI::App& app) {
   run->add_flag("--print-scene", args->print_scene, "Print the full resolved scene and exit");
   run->add_flag("--list-models", args->list_models, "List the registered bond and contact laws");
   run->add_flag("--quiet,-q", args->quiet, "No progress and no summary on the terminal");
+  run->add_flag("--phase-times", args->phase_times,
+                "Time each thread's phases of the step: a table, and DIR/phase_times.csv");
 #ifdef CHIPDEM_HAVE_RENDER
   run->add_flag("--render", args->render, "Render the frames, a movie and the plots when done");
 #endif

@@ -18,7 +18,8 @@
 // round; the summary gives medians, and the team's speed-up over the rounds in which the host
 // gave two whole cores (copies >= 1.9x the mean of the cores), near ones and far ones apart.
 // The scene is warmed up first (one thread, up to 30 % of the cut, as bench_cut); the second
-// copy starts from the first's state there.
+// copy starts from the first's state there. At the end, one more batch on core 1 alone and
+// one with the team, with their phases timed (engine/run/phase_times.h), side by side.
 #include <omp.h>
 #include <pthread.h>
 #include <sched.h>
@@ -102,6 +103,39 @@ double coreToCoreNs() {
   return s / (2 * kPasses) * 1e9;
 }
 
+// The phase profile of one batch (Simulation::enablePhaseTimes) on `threads` threads.
+chipdem::PhaseTimesReport profiledBatch(chipdem::Simulation& sim, int threads, long steps) {
+  omp_set_num_threads(threads);
+  sim.step();
+  sim.enablePhaseTimes(true);
+  sim.clearPhaseTimes();
+  secondsFor(sim, steps);
+  chipdem::PhaseTimesReport r = sim.phaseTimes();
+  sim.enablePhaseTimes(false);
+  return r;
+}
+
+// Per phase: one thread's us per step against each of the team's threads, and what the team
+// spends on it beyond the one thread (its threads' sum minus the one: waits, and work that
+// grows when two cores share the discs' lines).
+void printPhaseComparison(const chipdem::PhaseTimesReport& one, const chipdem::PhaseTimesReport& team) {
+  const auto us = [](const chipdem::PhaseTimesReport& r, int t, int k) {
+    return r.steps > 0 && t < static_cast<int>(r.seconds.size()) ? r.seconds[t][k] * 1e6 / double(r.steps) : 0.0;
+  };
+  std::printf("phase profile, us per step (one batch each; core 1 alone, then the team of two):\n");
+  std::printf("%-17s %9s %10s %10s %12s\n", "phase", "1 thread", "thread 0", "thread 1", "team - one");
+  double sums[4] = {0, 0, 0, 0};
+  for (int k = 0; k < chipdem::kTeamPhaseCount; ++k) {
+    const double a = us(one, 0, k), b = us(team, 0, k), c = us(team, 1, k);
+    std::printf("%-17s %9.2f %10.2f %10.2f %+12.2f\n", chipdem::teamPhaseName(static_cast<chipdem::TeamPhase>(k)), a, b,
+                c, b + c - a);
+    sums[0] += a;
+    sums[1] += b;
+    sums[2] += c;
+  }
+  std::printf("%-17s %9.2f %10.2f %10.2f %+12.2f\n", "all", sums[0], sums[1], sums[2], sums[1] + sums[2] - sums[0]);
+}
+
 struct Round {
   double core0, core1, team, copies, line_ns;
   double mean() const { return 0.5 * (core0 + core1); }
@@ -139,7 +173,7 @@ int main(int argc, char** argv) {
   omp_set_num_threads(2);
   sim.step();  // the pool's second thread starts while every core is allowed
   const double particles = static_cast<double>(setup.world.particles.size());
-  const long needed = static_cast<long>(rounds) * 4 * (batch + 1);
+  const long needed = static_cast<long>(rounds) * 4 * (batch + 1) + 2 * (batch + 1);  // + the profile
   if (sim.steps() + needed > setup.total_steps) {
     std::fprintf(stderr, "%ld steps asked, %ld left in the cut: fewer rounds or shorter batches\n", needed,
                  setup.total_steps - sim.steps());
@@ -199,5 +233,9 @@ int main(int argc, char** argv) {
                 which, kWholeCores, whole_vs_mean[near].size(), median(whole_vs_mean[near]),
                 median(whole_vs_faster[near]), median(whole_efficiency[near]));
   }
+  pinToCore(1);
+  const chipdem::PhaseTimesReport one = profiledBatch(sim, 1, batch);
+  pinTo(all);
+  printPhaseComparison(one, profiledBatch(sim, 2, batch));
   return 0;
 }

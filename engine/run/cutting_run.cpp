@@ -129,6 +129,7 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
 
   const auto wall_start = std::chrono::steady_clock::now();
   Simulation sim(w, setup.params);
+  sim.enablePhaseTimes(opt.phase_times);
   if (opt.resume) {
     try {
       readCheckpointState(checkpoint_path, w, sim_state, loop);
@@ -330,6 +331,7 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
   if (sum.status == RunStatus::Completed && fc.samples == 0 && sum.message.empty())
     sum.message = "no force sample in the steady part of the cut";
 
+  out.phase_times = sim.phaseTimes();
   writer.writeBonds(w.bonds);
   writer.writeContour(w.tool.contour, sim.time(), g.thickness);
   writer.writeSummary(sum);

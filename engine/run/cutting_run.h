@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "engine/run/phase_times.h"
 #include "engine/run/run_summary.h"
 #include "engine/scene/scene_spec.h"
 
@@ -22,11 +23,13 @@ struct RunOptions {
   bool resume = false;
   // Tests: behave as if a stop signal came after this many steps in total (0: never).
   long stop_after_steps = 0;
+  bool phase_times = false;  // time each thread's phases (RunOutcome::phase_times)
 };
 
 struct RunOutcome {
   RunSummary summary;
   std::string h5_path, xdmf_path;
+  PhaseTimesReport phase_times;  // the steps of this call, when RunOptions::phase_times
 };
 
 // Runs the cut; never throws for simulation failures (they end up in summary.status and

@@ -142,6 +142,12 @@ void Simulation::clearThreadLists() {
 void Simulation::sizeThreadScratch() {
   const std::size_t threads = static_cast<std::size_t>(omp_get_max_threads());
   if (thread_.size() < threads) thread_.resize(threads);
+  phase_clock_.size(static_cast<int>(threads));
+}
+
+void Simulation::enablePhaseTimes(bool on) {
+  phase_clock_.enable(on);
+  sizeThreadScratch();
 }
 
 // One parallel region per step (advance: one for many): the team meets at two barriers, after
@@ -151,14 +157,23 @@ void Simulation::sizeThreadScratch() {
 // team takes the same branch. Small systems run without a team (kParallelMinParticles).
 void Simulation::step() {
   StepShared shared;
+  sizeThreadScratch();
+  phase_clock_.start(0);
   beginStep(shared);
+  phase_clock_.mark(0, TeamPhase::BetweenSteps);
   if (wantsTeam()) {
 #pragma omp parallel
-    stepInTeam(omp_get_thread_num(), omp_get_num_threads(), shared);
+    {
+      const int t = omp_get_thread_num();
+      if (t != 0) phase_clock_.start(t);  // (the others' wait at the join is not timed)
+      stepInTeam(t, omp_get_num_threads(), shared);
+    }
+    phase_clock_.mark(0, TeamPhase::EndBarrier);
   } else {
     stepInTeam(0, 1, shared);  // no region: even a team of one costs libgomp's futex calls
   }
   endStep(shared);
+  phase_clock_.mark(0, TeamPhase::BetweenSteps);
 }
 
 bool Simulation::wantsTeam() const {
@@ -195,15 +210,18 @@ void Simulation::advance(long steps, const std::function<bool()>& after_step) {
     };
     onThreadZero([&] { beginStep(shared); });
     team_barrier_.wait(threads);
+    phase_clock_.start(t);
     for (long k = 0; !stop; ++k) {
       stepInTeam(t, threads, shared);
       team_barrier_.wait(threads);
+      phase_clock_.mark(t, TeamPhase::EndBarrier);
       onThreadZero([&] {
         endStep(shared);
         stop = !after_step() || k + 1 >= steps;
         if (!stop) beginStep(shared);
       });
       team_barrier_.wait(threads);
+      phase_clock_.mark(t, TeamPhase::BetweenSteps);
     }
   }
   if (failure) std::rethrow_exception(failure);
@@ -232,7 +250,9 @@ void Simulation::beginStep(StepShared& shared) {
 void Simulation::stepInTeam(int t, int threads, StepShared& shared) {
   if (t == 0) shared.team = threads;
   driftChunk(t, threads);
+  phase_clock_.mark(t, TeamPhase::Drift);
   team_barrier_.wait(threads);
+  phase_clock_.mark(t, TeamPhase::DriftBarrier);
   const long bad = firstBadDisc(threads);
   if (bad >= 0) {
     if (t == 0) {
@@ -245,6 +265,7 @@ void Simulation::stepInTeam(int t, int threads, StepShared& shared) {
   const ListUpdate update = listUpdateNeeded(disp_sq, shared.tool_at_candidates);
   if (update.pairs || update.tool) rebuildListsInTeam(t, threads, update, shared);
   if (t == 0) addExternalWork();  // reads velocities, which the gather changes after a barrier
+  phase_clock_.mark(t, TeamPhase::ListUpdate);
   if (!shared.failure) forcesInRegion(t, threads, true);
 }
 
@@ -263,6 +284,7 @@ void Simulation::endStep(const StepShared& shared) {
   finishForces();
   checkInvariants();
   ++steps_;
+  phase_clock_.countStep();
 }
 
 void Simulation::computeForces(bool kick) {
@@ -285,9 +307,16 @@ void Simulation::computeForces(bool kick) {
 // list after them.
 void Simulation::forcesInRegion(int t, int threads, bool kick) {
   const double start = threads > 1 ? omp_get_wtime() : 0.0;
+  // Timed in a step only (computeForces's calls, between steps, do not kick).
+  const auto mark = [&](TeamPhase phase) {
+    if (kick) phase_clock_.mark(t, phase);
+  };
   bondChunk(t, threads);
+  mark(TeamPhase::Bonds);
   contactChunk(t, threads);
+  mark(TeamPhase::Contacts);
   toolChunk(t, threads);
+  mark(TeamPhase::Tool);
   ThreadScratch& own = thread_[t];
   own.bond_terms_reach = discSpanOf(own.shared_bonds);
   own.contact_terms_reach = discSpanOf(own.shared_contacts);
@@ -298,7 +327,9 @@ void Simulation::forcesInRegion(int t, int threads, bool kick) {
   const long early = earlyGatherStart(t, threads, lo, hi);
   gatherAndKickRange(early, hi, kick, false);  // they have no waiting terms (early_gather.cpp)
   const double forces_end = threads > 1 ? omp_get_wtime() : 0.0;
+  mark(TeamPhase::EarlyGather);
   team_barrier_.wait(threads);
+  mark(TeamPhase::ForceBarrier);
   bool broke = false;  // the same answer on every thread: the team takes the same branch
   for (int u = 0; u < threads; ++u) broke = broke || !thread_[u].broken.empty();
   if (broke) {
@@ -306,7 +337,9 @@ void Simulation::forcesInRegion(int t, int threads, bool kick) {
     team_barrier_.wait(threads);
   }
   if (t == toolSummingThread(threads)) sumToolTerms();
+  mark(TeamPhase::BrokenAndTool);
   gatherAndKickRange(lo, early, kick, true);
+  mark(TeamPhase::LateGather);
   // What the balancer evens out: the work between the drift barrier and the force barrier.
   // Balanced on the whole step instead, the chip's thread (its drift and its boundary discs'
   // gather are longer) got fewer bonds and waited at the force barrier: 2 % slower (in turn).

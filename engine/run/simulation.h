@@ -8,6 +8,7 @@
 
 #include "engine/run/force_balancer.h"
 #include "engine/run/outflow.h"
+#include "engine/run/phase_times.h"
 #include "engine/geometry/cell_list.h"
 #include "engine/run/sleep.h"
 #include "engine/run/team_barrier.h"
@@ -84,6 +85,10 @@ class Simulation {
   // Returns the number of discs taken out.
   long applyOutflowBoundary();
   const OutflowAccount& outflow() const { return outflow_; }
+  // Each thread's time per phase of the steps from now on (phase_times.h); off by default.
+  void enablePhaseTimes(bool on);
+  PhaseTimesReport phaseTimes() const { return phase_clock_.report(); }
+  void clearPhaseTimes() { phase_clock_.clear(); }
   SimulationState saveState() const;
   // Continues from a saved state; the World must hold the matching particle, bond, pair and
   // tool state (throws std::invalid_argument when the sizes do not fit).
@@ -276,6 +281,7 @@ class Simulation {
   double sleeping_max_disp_sq_ = 0;  // of the sleeping discs since the last list build
   long active_particle_steps_ = 0;
   TeamBarrier team_barrier_;  // the step's barriers (team_barrier.h)
+  PhaseClock phase_clock_;    // --phase-times
   ForceBalancer balancer_;  // the team's split of the bonds, discs and pairs (force_balancer.h)
   std::vector<double> seconds_by_thread_;  // scratch of its update
   bool disc_stress_ = false;  // some bond type fails on the disc stress (engine/run/disc_stress.h)
