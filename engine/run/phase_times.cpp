@@ -86,12 +86,9 @@ void PhaseClock::size(int threads) {
   if (enabled_ && slots_.size() < static_cast<std::size_t>(threads)) slots_.resize(static_cast<std::size_t>(threads));
 }
 
-void PhaseClock::start(int t) {
-  if (enabled_) slots_[static_cast<std::size_t>(t)].last = Clock::now();
-}
+void PhaseClock::restart(int t) { slots_[static_cast<std::size_t>(t)].last = Clock::now(); }
 
-void PhaseClock::mark(int t, TeamPhase phase) {
-  if (!enabled_) return;
+void PhaseClock::book(int t, TeamPhase phase) {
   Slot& slot = slots_[static_cast<std::size_t>(t)];
   const Clock::time_point now = Clock::now();
   slot.seconds[static_cast<std::size_t>(phase)] += std::chrono::duration<double>(now - slot.last).count();

@@ -49,8 +49,12 @@ class PhaseClock {
   void enable(bool on) { enabled_ = on; }
   bool enabled() const { return enabled_; }
   void size(int threads);       // before a team starts: one slot per thread
-  void start(int t);            // thread t's next phase begins now
-  void mark(int t, TeamPhase phase);  // thread t's time since its last start or mark to `phase`
+  void start(int t) {  // thread t's next phase begins now
+    if (enabled_) restart(t);
+  }
+  void mark(int t, TeamPhase phase) {  // thread t's time since its last start or mark to `phase`
+    if (enabled_) book(t, phase);
+  }
   void countStep() {
     if (enabled_) ++steps_;
   }
@@ -63,6 +67,8 @@ class PhaseClock {
     Clock::time_point last{};
     std::array<double, kTeamPhaseCount> seconds{};
   };
+  void restart(int t);
+  void book(int t, TeamPhase phase);
   bool enabled_ = false;
   long steps_ = 0;
   std::vector<Slot> slots_;
