@@ -1,7 +1,8 @@
 # bench/performance-report's table from kept benchmark outputs (--from): the figures it reads
 # out of each benchmark's text, the goals it judges met, and its rows when outputs are missing
 # or LAMMPS gives other physics. The sample is a real run of the whole report (session 9), with
-# block.txt from session 12 (the block kernels' benchmark, added then).
+# block.txt from session 12 (the block kernels' benchmark, added then) and, at the end of
+# pairs-default.txt, the phase profile that chipdem_bench_thread_pairs prints since session 13.
 # $1: the source tree, $2: a scratch folder.
 SOURCE=$1
 # The CLI tests' helpers (fail, finish) and scratch folder; no chipdem binary is needed here.
@@ -23,8 +24,9 @@ has "1.86x (83.9 ns on 1 thread" "two threads, 10^6 discs"
 has "587 B per particle-step" "the step's traffic"
 has "48.8 GB/s on 1 thread, 92.1 on 2; the step draws 14 % on 1 thread, 14 % on 2 | no" "share of the bandwidth"
 has "7.18509 ns per bond: 21.5 ns per particle-step at 3.00 bonds per disc; the whole step's traffic at 1 thread's bandwidth takes 12.0 ns" "the block kernels' floor"
+has "waits at the barriers 6.6 / 3.6 us per step (threads 0 / 1), late gather 0.0 / 1.9 us; the team spends +28.37 us a step beyond one thread's 111.5 (both threads summed) | - |" "the two threads' phase profile"
 rows=$(grep -c '^| [a-z]' "$WORK/table.md")
-[ "$rows" -eq 10 ] || fail "the sample's table has $rows rows, expected 10 (the header, 8 goals and the kernels' floor)"
+[ "$rows" -eq 11 ] || fail "the sample's table has $rows rows, expected 11 (the header, 8 goals, the team's profile and the kernels' floor)"
 
 # Outputs missing: every row still there, its figure and verdict unknown, not judged.
 partial="$WORK/partial"
@@ -36,6 +38,13 @@ has "? B per particle-step" "the traffic without its output"
 has "? ns per bond: ? ns per particle-step; the whole step's traffic at 1 thread's bandwidth takes ? ns" "the kernels without their output"
 has "far cores: no result; near cores: no result | far: ?, near: ?" "fine without its output"
 has "368 B at 10^5, 324 B at 10^6 | yes" "the rows whose outputs are there"
+
+# A thread_pairs output from before the phase profile: the row says so.
+older="$WORK/older"
+cp -r "$sample" "$older"
+sed -i '/^phase profile/,$d' "$older/pairs-default.txt"
+report "$older" || fail "the table without the phase profile: exit $?"
+has "no profile (a benchmark output from before session 13) | - |" "the team's row without the profile"
 
 # Two runs on 2 threads at 10^6 discs: the faster one is the figure, as on 1 thread.
 twice="$WORK/twice"
