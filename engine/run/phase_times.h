@@ -2,7 +2,7 @@
 // Where each thread's time goes in the step, phase by phase (`chipdem run --phase-times`,
 // chipdem_bench_thread_pairs): the profile that shows what a second thread costs (its waits at
 // the barriers, and work that grows when two cores share the discs' lines). Off by default; on,
-// a mark is one steady_clock read, about 1 % of a step of the default cut.
+// a mark is one steady_clock read (29 ns here; twelve a step: 0.3-0.5 % of a default-cut step).
 #include <array>
 #include <chrono>
 #include <string>
