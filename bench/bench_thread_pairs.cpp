@@ -119,12 +119,12 @@ chipdem::PhaseTimesReport profiledBatch(chipdem::Simulation& sim, int threads, l
 // spends on it beyond the one thread (its threads' sum minus the one: waits, and work that
 // grows when two cores share the discs' lines).
 void printPhaseComparison(const chipdem::PhaseTimesReport& one, const chipdem::PhaseTimesReport& team) {
-  const auto us = [](const chipdem::PhaseTimesReport& r, int t, int k) {
-    return r.steps > 0 && t < static_cast<int>(r.seconds.size()) ? r.seconds[t][k] * 1e6 / double(r.steps) : 0.0;
+  const auto us = [](const chipdem::PhaseTimesReport& r, int t, int k) {  // 0 for a thread not in r
+    return t < static_cast<int>(r.seconds.size()) ? r.usPerStep(t, static_cast<chipdem::TeamPhase>(k)) : 0.0;
   };
   std::printf("phase profile, us per step (one batch each; core 1 alone, then the team of two):\n");
   std::printf("%-17s %9s %10s %10s %12s\n", "phase", "1 thread", "thread 0", "thread 1", "team - one");
-  double sums[4] = {0, 0, 0, 0};
+  double sums[3] = {0, 0, 0};
   for (int k = 0; k < chipdem::kTeamPhaseCount; ++k) {
     const double a = us(one, 0, k), b = us(team, 0, k), c = us(team, 1, k);
     std::printf("%-17s %9.2f %10.2f %10.2f %+12.2f\n", chipdem::teamPhaseName(static_cast<chipdem::TeamPhase>(k)), a, b,

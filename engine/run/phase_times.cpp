@@ -1,6 +1,7 @@
 #include "engine/run/phase_times.h"
 
 #include <cstddef>
+#include <iterator>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -10,11 +11,20 @@
 
 namespace chipdem {
 
+namespace {
+
+double perStepUs(double seconds, long steps) { return steps > 0 ? seconds * 1e6 / double(steps) : 0.0; }
+
+double sharePercent(double seconds, double total) { return total > 0 ? 100 * seconds / total : 0.0; }
+
+}  // namespace
+
 const char* teamPhaseName(TeamPhase phase) {
-  static constexpr std::array<const char*, kTeamPhaseCount> kNames = {
+  static constexpr const char* kNames[] = {
       "drift",         "drift-barrier", "list-update",  "bonds",
       "contacts",      "tool",          "early-gather", "force-barrier",
       "broken-and-tool", "late-gather", "end-barrier",  "between-steps"};
+  static_assert(std::size(kNames) == kTeamPhaseCount, "a name for every TeamPhase");
   return kNames[static_cast<std::size_t>(phase)];
 }
 
@@ -24,19 +34,9 @@ double PhaseTimesReport::threadSeconds(int t) const {
   return sum;
 }
 
-double PhaseTimesReport::phaseSeconds(TeamPhase phase) const {
-  double sum = 0;
-  for (const auto& thread : seconds) sum += thread[static_cast<std::size_t>(phase)];
-  return sum;
+double PhaseTimesReport::usPerStep(int t, TeamPhase phase) const {
+  return perStepUs(seconds[static_cast<std::size_t>(t)][static_cast<std::size_t>(phase)], steps);
 }
-
-namespace {
-
-double perStepUs(double seconds, long steps) { return steps > 0 ? seconds * 1e6 / double(steps) : 0.0; }
-
-double sharePercent(double seconds, double total) { return total > 0 ? 100 * seconds / total : 0.0; }
-
-}  // namespace
 
 std::string formatPhaseTimes(const PhaseTimesReport& report) {
   std::ostringstream s;

@@ -34,7 +34,7 @@ struct PhaseTimesReport {
   long steps = 0;
   std::vector<std::array<double, kTeamPhaseCount>> seconds;  // [thread][phase]
   double threadSeconds(int t) const;  // all phases of thread t
-  double phaseSeconds(TeamPhase phase) const;  // summed over the threads
+  double usPerStep(int t, TeamPhase phase) const;  // microseconds a step, 0 before any step
 };
 
 // A table for the terminal: per phase, each thread's microseconds per step and share of its time.

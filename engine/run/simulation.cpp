@@ -157,8 +157,7 @@ void Simulation::enablePhaseTimes(bool on) {
 // team takes the same branch. Small systems run without a team (kParallelMinParticles).
 void Simulation::step() {
   StepShared shared;
-  sizeThreadScratch();
-  phase_clock_.start(0);
+  phase_clock_.start(0);  // slot 0 exists once enabled; beginStep sizes the others
   beginStep(shared);
   phase_clock_.mark(0, TeamPhase::BetweenSteps);
   if (wantsTeam()) {

@@ -19,43 +19,17 @@
 #include "engine/run/diagnostics.h"
 #include "engine/run/parallel.h"
 #include "engine/run/simulation.h"
+#include "tests/physics/granular_packing.h"
 
 namespace chipdem {
 namespace {
 
-constexpr double kRadius = 0.5e-3, kThickness = 1e-3, kDensity = 1600;  // m, m, kg/m^3
-
-// A dense triangular packing of 40 x 40 discs, slightly compressed, with random velocities
-// and spins (a fixed seed): more than kParallelMinParticles, so a team runs the step.
-World packing() {
-  World w;
-  w.thickness = kThickness;
-  const double a = 2 * kRadius * 0.999, row = a * std::sqrt(3.0) / 2;
-  std::uint64_t s = 12345;
-  const auto uniform = [&s] {  // in [-1, 1)
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(s >> 11) * 0x1.0p-52 - 1;
-  };
-  for (int r = 0; r < 40; ++r)
-    for (int c = 0; c < 40; ++c) {
-      const std::size_t k =
-          w.particles.add((c + 0.5 * (r % 2)) * a, r * row, kRadius, kDensity, kThickness, ParticleKind::Fibre);
-      w.particles.vx[k] = 0.5 * uniform();
-      w.particles.vy[k] = 0.5 * uniform();
-      w.particles.omega[k] = 0.5 / kRadius * uniform();
-    }
-  w.particle_contact = ContactParams{1e5, 2.0 / 7.0 * 1e5, 0.05, 0.5};
-  w.finaliseBonds();
-  return w;
-}
+constexpr double kRadius = kPackingRadius, kThickness = kPackingThickness, kDensity = kPackingDensity;
 
 struct PackingRun {
-  World world = packing();
+  World world = granularPacking();
   EnergySnapshot initial, final;
 };
-
-// dt = 2e-7 s is about 1/40 of a binary contact's duration (bench/compare_lammps.cpp).
-SimulationParams packingParams(double time_step) { return SimulationParams{time_step, 0.0, 1e-4, 0.5, {}, {}}; }
 
 void runOn(int threads, int steps, PackingRun& r, double time_step = 2e-7) {
   omp_set_num_threads(threads);
@@ -102,7 +76,7 @@ TEST(GranularThreads, OneTwoAndThreeThreadsGiveBitIdenticalDiscsAndAccounts) {
 // The packing with rows 40 .. rows-1 on top, at rest and just apart (their pairs are listed,
 // none touches): they fall asleep while the 40 rows below stay awake.
 World packingWithRestingTop(int rows) {
-  World w = packing();
+  World w = granularPacking();
   const double a = 2 * kRadius * 0.999, row = a * std::sqrt(3.0) / 2, apart = 2 * kRadius * 1.001;
   for (int r = 40; r < rows; ++r)
     for (int c = 0; c < 40; ++c)
@@ -161,7 +135,7 @@ TEST(GranularThreads, TheDissipatedEnergyIsWhatTheDiscsLose) {
 // The packing with a tool whose rake face (vertical, taller than the packing's 40 rows of
 // 1.73 radii) stands a tenth of a radius into the left column, moving into it at 1 m/s.
 World packingWithTool() {
-  World w = packing();
+  World w = granularPacking();
   ToolGeometry g;
   g.clearance_angle_rad = 10 * M_PI / 180;
   g.edge_radius = 0.1 * kRadius;
@@ -224,7 +198,7 @@ TEST(GranularThreads, AdvanceOnOneTeamGivesTheStepByStepResult) {
   runOn(1, 150, one);
   for (int threads : {2, 3}) {
     omp_set_num_threads(threads);
-    World w = packing();
+    World w = granularPacking();
     Simulation sim(w, packingParams(2e-7));
     long calls = 0;
     sim.advance(150, [&] { return ++calls > 0; });
@@ -239,7 +213,7 @@ TEST(GranularThreads, AdvanceStopsAfterTheStepWhoseCallReturnsFalse) {
   PackingRun stepped;
   runOn(1, 37, stepped);
   omp_set_num_threads(2);
-  World w = packing();
+  World w = granularPacking();
   Simulation sim(w, packingParams(2e-7));
   sim.advance(150, [&] { return sim.steps() < 37; });
   omp_set_num_threads(omp_get_num_procs());
@@ -250,7 +224,7 @@ TEST(GranularThreads, AdvanceStopsAfterTheStepWhoseCallReturnsFalse) {
 TEST(GranularThreads, AdvancePassesOnTheFailureOfAStepOrOfItsCall) {
   omp_set_num_threads(2);
   {
-    World w = packing();
+    World w = granularPacking();
     Simulation sim(w, packingParams(2e-7));
     EXPECT_THROW(sim.advance(150, [&] {
       if (sim.steps() == 20) throw std::runtime_error("from after_step");
@@ -262,7 +236,7 @@ TEST(GranularThreads, AdvancePassesOnTheFailureOfAStepOrOfItsCall) {
   // same step as step() does.
   long failed_at[2] = {-1, -1};
   for (int use_advance : {0, 1}) {
-    World w = packing();
+    World w = granularPacking();
     Simulation sim(w, packingParams(2e-4));
     try {
       if (use_advance) sim.advance(1000, [] { return true; });

@@ -6,8 +6,6 @@
 #include <omp.h>
 
 #include <chrono>
-#include <cmath>
-#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -17,6 +15,7 @@
 
 #include "engine/run/phase_times.h"
 #include "engine/run/simulation.h"
+#include "tests/physics/granular_packing.h"
 
 namespace chipdem {
 namespace {
@@ -43,11 +42,13 @@ TEST(PhaseClock, AMarkBooksTheTimeSinceTheLastToItsPhase) {
   const PhaseTimesReport r = clock.report();
   ASSERT_EQ(r.seconds.size(), 2u);
   EXPECT_EQ(r.steps, 1);
+  PhaseTimesReport none = r;
+  none.steps = 0;
+  EXPECT_EQ(none.usPerStep(1, TeamPhase::Contacts), 0.0);  // no step: no rate
   const double contacts = r.seconds[1][static_cast<int>(TeamPhase::Contacts)];
   EXPECT_GE(contacts, 0.020);
   EXPECT_LT(r.seconds[1][static_cast<int>(TeamPhase::Tool)], contacts);
   EXPECT_EQ(r.threadSeconds(0), 0.0);
-  EXPECT_EQ(r.phaseSeconds(TeamPhase::Contacts), contacts);
   clock.clear();
   EXPECT_EQ(clock.report().threadSeconds(1), 0.0);
   EXPECT_EQ(clock.report().steps, 0);
@@ -63,38 +64,15 @@ TEST(PhaseClock, NamesAreDistinctAndLowerCase) {
   EXPECT_EQ(names.size(), static_cast<std::size_t>(kTeamPhaseCount));
 }
 
-// A triangular packing of 40 x 40 discs with random velocities: enough for a team.
-World packing() {
-  World w;
-  constexpr double kRadius = 0.5e-3, kThickness = 1e-3;
-  w.thickness = kThickness;
-  const double a = 2 * kRadius * 0.999, row = a * std::sqrt(3.0) / 2;
-  std::uint64_t s = 777;
-  const auto uniform = [&s] {
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(s >> 11) * 0x1.0p-52 - 1;
-  };
-  for (int r = 0; r < 40; ++r)
-    for (int c = 0; c < 40; ++c) {
-      const std::size_t k =
-          w.particles.add((c + 0.5 * (r % 2)) * a, r * row, kRadius, 1600, kThickness, ParticleKind::Fibre);
-      w.particles.vx[k] = 0.5 * uniform();
-      w.particles.vy[k] = 0.5 * uniform();
-    }
-  w.particle_contact = ContactParams{1e5, 2.0 / 7.0 * 1e5, 0.05, 0.5};
-  w.finaliseBonds();
-  return w;
-}
-
 struct TimedRun {
-  World world = packing();
+  World world = granularPacking();
   PhaseTimesReport report;
   double wall_seconds = 0;
 };
 
 void runTeam(bool timed, int threads, TimedRun& r) {
   omp_set_num_threads(threads);
-  Simulation sim(r.world, SimulationParams{2e-7, 0.0, 1e-4, 0.5, {}, {}});
+  Simulation sim(r.world, packingParams(2e-7));
   sim.enablePhaseTimes(timed);
   const auto t0 = std::chrono::steady_clock::now();
   sim.advance(40, [] { return true; });
@@ -141,6 +119,8 @@ TEST(PhaseTimes, TheTableAndTheCsvNameEveryPhase) {
   r.steps = 10;
   r.seconds.resize(2);
   r.seconds[1][static_cast<int>(TeamPhase::Bonds)] = 1e-3;
+  EXPECT_DOUBLE_EQ(r.usPerStep(1, TeamPhase::Bonds), 100.0);  // 1 ms over 10 steps
+  EXPECT_EQ(r.usPerStep(0, TeamPhase::Bonds), 0.0);
   const std::string table = formatPhaseTimes(r);
   for (int k = 0; k < kTeamPhaseCount; ++k)
     EXPECT_NE(table.find(teamPhaseName(static_cast<TeamPhase>(k))), std::string::npos) << table;
