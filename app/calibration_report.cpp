@@ -39,7 +39,40 @@ void writeCurveCsv(const std::filesystem::path& dir, const StressStrainCurve& c)
       << formatShortest(c.broken_share[k]) << "\n";
 }
 
+void writeFractureCsv(const std::filesystem::path& dir, const FractureCurve& c) {
+  std::ofstream f(dir / (std::string(fractureTestName(c.kind)) + ".csv"));
+  f << "displacement_um,load_N_per_mm,crack_advance_um,fracture_energy_J_per_m2\n";
+  for (std::size_t k = 0; k < c.displacement_um.size(); ++k)
+    f << formatShortest(c.displacement_um[k]) << "," << formatShortest(c.load_N_per_mm[k]) << ","
+      << formatShortest(c.crack_advance_um[k]) << "," << formatShortest(c.fracture_energy_J_per_m2[k]) << "\n";
+}
+
 #ifdef CHIPDEM_HAVE_RENDER
+// The load-displacement curve and the R-curve (energy taken over crack area against the
+// crack's advance), side by side in two files.
+void writeFracturePngs(const std::filesystem::path& dir, const FractureCurve& c) {
+  const std::string name = fractureTestName(c.kind);
+  render::LinePlot load(name, "displacement, um", "load, N/mm");
+  render::PlotSeries s;
+  s.name = "virtual test";
+  s.x = c.displacement_um;
+  s.y = c.load_N_per_mm;
+  load.add(s);
+  load.writePng((dir / (name + ".png")).string());
+  render::LinePlot r(name + ": R-curve", "crack advance, um", "G, J/m^2");
+  render::PlotSeries curve;
+  curve.name = "energy taken / crack area";
+  for (std::size_t k = 0; k < c.crack_advance_um.size(); ++k)
+    if (c.crack_advance_um[k] > 0) curve.x.push_back(c.crack_advance_um[k]), curve.y.push_back(c.fracture_energy_J_per_m2[k]);
+  render::PlotSeries g;
+  g.name = "G (slope)";
+  g.style = render::PlotSeries::Style::kPoints;
+  g.x = {curve.x.empty() ? 0.0 : curve.x.back()};
+  g.y = {c.G_J_per_m2};
+  r.add(curve).add(g);
+  r.writePng((dir / (name + "-r-curve.png")).string());
+}
+
 void writeCurvePng(const std::filesystem::path& dir, const StressStrainCurve& c) {
   const bool shear = c.kind == VirtualTestKind::InPlaneShear;
   render::LinePlot plot(virtualTestName(c.kind), shear ? "engineering shear strain, %" : "strain, %",
@@ -72,6 +105,12 @@ void writeCalibrationReport(const std::string& dir_name, const SceneSpec& scene,
     writeCurvePng(dir, c);
 #endif
   }
+  for (const FractureCurve& c : m.fracture_curves) {
+    writeFractureCsv(dir, c);
+#ifdef CHIPDEM_HAVE_RENDER
+    writeFracturePngs(dir, c);
+#endif
+  }
   std::ofstream o(dir / "report.md");
   o << "# Calibration at disc diameter " << formatShortest(scene.specimen.disc_diameter_um) << " um\n\n"
     << "| property | unit | measured | target | vs target value | within " << formatShortest(100 * t.tolerance)
@@ -85,7 +124,15 @@ void writeCalibrationReport(const std::string& dir_name, const SceneSpec& scene,
       hashin ? "interface transverse strength" : "interface strengths");
   row(o, "S12", "MPa", m.S12_MPa, t.S12_MPa, t.tolerance,
       hashin ? "interface in-plane shear strength" : "no (follows Y_T)");
-  o << "\nCurves: `longitudinal-tension.csv`, `transverse-tension.csv`, `in-plane-shear.csv`"
+  row(o, "X_C", "MPa", m.XC_MPa, t.XC_MPa, t.tolerance, "fibre compressive strength");
+  o << "| Y_C | MPa | " << fixed(m.YC_MPa, 1) << " | - | - | - | no (measured only) |\n";
+  if (!m.fracture_curves.empty()) {
+    row(o, "G_Ic", "J/m^2", m.GIc_J_per_m2, t.GIc_J_per_m2, t.tolerance, "matrix and interface mode-I energies");
+    row(o, "G_IIc", "J/m^2", m.GIIc_J_per_m2, t.GIIc_J_per_m2, t.tolerance, "matrix and interface mode-II energies");
+  }
+  o << "\nCurves: `longitudinal-tension.csv`, `transverse-tension.csv`, `in-plane-shear.csv`, "
+       "`longitudinal-compression.csv`, `transverse-compression.csv`, `double-cantilever-beam.csv` and "
+       "`end-notched-flexure.csv` (load, displacement, crack advance and the R-curve)"
 #ifdef CHIPDEM_HAVE_RENDER
     << " and the `.png` plots beside them"
 #endif

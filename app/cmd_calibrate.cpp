@@ -24,12 +24,16 @@ struct CalibrateArgs {
   double fit_tolerance = 0.02;
   bool measure_only = false;
   VirtualTestOptions options;
+  FractureTestOptions fracture;
+  int fracture_rounds = 3;
+  bool skip_fracture = false;
 };
 
 void printMeasures(std::ostream& o, const MaterialMeasures& m) {
   o << std::setprecision(4) << "E1 " << m.E1_GPa << " GPa, E2 " << m.E2_GPa << " GPa, G12 "
     << m.G12_GPa << " GPa, X_T " << m.XT_MPa << " MPa, Y_T " << m.YT_MPa << " MPa, S12 "
-    << m.S12_MPa << " MPa";
+    << m.S12_MPa << " MPa, X_C " << m.XC_MPa << " MPa, Y_C " << m.YC_MPa << " MPa, G_Ic " << m.GIc_J_per_m2
+    << " J/m^2, G_IIc " << m.GIIc_J_per_m2 << " J/m^2";
 }
 
 void printCurves(std::ostream& o, const MaterialMeasures& m) {
@@ -38,6 +42,12 @@ void printCurves(std::ostream& o, const MaterialMeasures& m) {
       << c.strength_MPa << " MPa at strain " << c.strain_at_peak << (c.failed ? "" : " (no load drop)")
       << "; broken fibre/matrix/interface " << c.broken_by_type[0] << "/" << c.broken_by_type[1] << "/"
       << c.broken_by_type[2] << "; " << c.particles << " discs, " << c.steps << " steps\n";
+  for (const FractureCurve& c : m.fracture_curves)
+    o << "  " << fractureTestName(c.kind) << ": G " << c.G_J_per_m2 << " J/m^2, peak load "
+      << c.peak_load_N_per_mm << " N/mm, crack advance "
+      << (c.crack_advance_um.empty() ? 0.0 : c.crack_advance_um.back()) << " um"
+      << (c.propagated ? "" : " (did not propagate)") << "; " << c.bonds_broken << " bonds broken; "
+      << c.particles << " discs, " << c.steps << " steps\n";
 }
 
 int calibrateCommand(const CalibrateArgs& a) {
@@ -62,11 +72,16 @@ int calibrateCommand(const CalibrateArgs& a) {
   }
   const MaterialTargets targets;
   if (a.measure_only) {
-    const MaterialMeasures m = measureMaterial(scene, a.options);
+    MaterialMeasures m = measureMaterial(scene, a.options);
+    if (!a.skip_fracture) measureFracture(scene, a.fracture, m);
     printMeasures(std::cout, m);
     std::cout << "\n";
     printCurves(std::cout, m);
-    if (!a.out_dir.empty()) writeCalibrationReport(a.out_dir, scene, m, targets, {});
+    if (!a.out_dir.empty()) {
+      writeCalibrationReport(a.out_dir, scene, m, targets, {});
+      std::ofstream(std::filesystem::path(a.out_dir) / "report.json")
+          << calibrationReportJson(scene, m, targets, m.worstError(targets) == 0);
+    }
     return kExitOk;
   }
   if (a.out_dir.empty()) {
@@ -74,17 +89,23 @@ int calibrateCommand(const CalibrateArgs& a) {
     return kExitBadInput;
   }
   std::filesystem::create_directories(a.out_dir);
-  const CalibrationResult r =
-      calibrateMaterial(scene, targets, a.options, a.iterations, a.fit_tolerance, [](const CalibrationStep& s) {
-        std::cout << "iteration " << s.iteration << ": ";
-        printMeasures(std::cout, s.measures);
-        std::cout << std::endl;
-      });
+  const auto log = [](const CalibrationStep& s) {
+    std::cout << "iteration " << s.iteration << ": ";
+    printMeasures(std::cout, s.measures);
+    std::cout << std::endl;
+  };
+  CalibrationResult r = calibrateMaterial(scene, targets, a.options, a.iterations, a.fit_tolerance, log);
+  calibrateFracture(r, targets, a.options, a.fracture, a.iterations, a.fracture_rounds, a.fit_tolerance, log);
+  std::cout << "fracture tests: ";
+  printMeasures(std::cout, r.measures);
+  std::cout << "\n";
   printCurves(std::cout, r.measures);
   const std::string name = materialPresetFileName("t300-epoxy", scene.specimen.disc_diameter_um);
   const int iterations = static_cast<int>(r.history.size()) - 1;
   std::ofstream(std::filesystem::path(a.out_dir) / name) << materialPresetToml(r.scene, r.measures, targets, iterations);
   writeCalibrationReport(a.out_dir, r.scene, r.measures, targets, r.history);
+  std::ofstream(std::filesystem::path(a.out_dir) / "report.json")
+      << calibrationReportJson(r.scene, r.measures, targets, r.converged);
   std::cout << (r.converged ? "converged" : "NOT converged") << " in " << iterations << " iterations ("
             << r.measurements << " test triples): wrote " << (std::filesystem::path(a.out_dir) / name).string()
             << " and report.md\n";
@@ -118,6 +139,14 @@ CommandAction registerCalibrateCommand(CLI::App& app) {
                 "Virtual test: a stress fall below (1 - this) of the peak ends the test, 1")
       ->check(CLI::Range(0.0, 1.0));
   c->add_flag("--measure-only", a->measure_only, "Only run the virtual tests on the scene's material and print them");
+  c->add_flag("--no-fracture-tests", a->skip_fracture, "With --measure-only: the strength tests alone (no DCB, ENF)");
+  c->add_option("--fracture-rounds", a->fracture_rounds,
+                "Most rounds of the fracture-energy fit (DCB, ENF), each followed by the strength fit")
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--fracture-specimen-discs", a->fracture.discs_along, "Fracture specimen length, disc diameters")
+      ->check(CLI::Range(20, 2000));
+  c->add_option("--fracture-arm-discs", a->fracture.arm_discs, "Fracture specimen arm height, disc diameters")
+      ->check(CLI::Range(2, 200));
   return [a] { return calibrateCommand(*a); };
 }
 

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
+#include <cmath>
 #include <iomanip>
 
 namespace chipdem::render {
@@ -62,6 +64,30 @@ LinePlot contourAbrasionPlot(const io::ToolContour& c) {
   return p;
 }
 
+LinePlot failureCensusPlot(const io::FailureCensus& f, double bin_um) {
+  LinePlot p("Broken bonds by mode against distance from the tool edge", "distance from the tool edge (um)",
+             "broken bonds per " + std::to_string(static_cast<int>(bin_um)) + " um");
+  double far = 0;
+  for (std::size_t e = 0; e < f.size(); ++e)
+    if (f.mode[e] != 4 && std::isfinite(f.tool_distance_um[e])) far = std::max(far, f.tool_distance_um[e]);
+  const std::size_t bins = static_cast<std::size_t>(far / bin_um) + 1;
+  struct Mode {
+    std::uint8_t code;
+    const char* name;
+    Rgb8 color;
+  };
+  for (const Mode m : {Mode{1, "tensile (opening)", Rgb8{31, 100, 180}}, Mode{2, "shear (sliding)", Rgb8{40, 150, 60}},
+                       Mode{3, "compressive (crushing)", Rgb8{180, 40, 50}}}) {
+    std::vector<double> count(bins, 0.0), centre(bins);
+    for (std::size_t b = 0; b < bins; ++b) centre[b] = (b + 0.5) * bin_um;
+    for (std::size_t e = 0; e < f.size(); ++e)
+      if (f.mode[e] == m.code && std::isfinite(f.tool_distance_um[e]))
+        count[static_cast<std::size_t>(f.tool_distance_um[e] / bin_um)] += 1;
+    p.add(PlotSeries{m.name, centre, count, {}, PlotSeries::Style::kLineAndPoints, m.color});
+  }
+  return p;
+}
+
 std::vector<std::string> writeRunPlots(const io::RunReader& run, const std::string& out_dir,
                                        int w, int h) {
   namespace fs = std::filesystem;
@@ -92,6 +118,10 @@ std::vector<std::string> writeRunPlots(const io::RunReader& run, const std::stri
           << ',' << forces.F_t_N_per_mm[i] << '\n';
     if (!out) throw std::runtime_error(csv.string() + ": writing CSV failed");
     written.push_back(csv.string());
+  }
+  if (const auto census = run.readFailures(); census && census->size() > 0) {
+    failureCensusPlot(*census, 10).writePng((dir / "failures.png").string(), w, h);
+    written.push_back((dir / "failures.png").string());
   }
   const io::ToolContour contour = run.readToolContour();
   if (contour.size() > 0) {

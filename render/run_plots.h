@@ -21,7 +21,11 @@ LinePlot contourPressurePlot(const io::ToolContour& contour);
 // Abrasion index (J/m^2) against position along the tool contour (um).
 LinePlot contourAbrasionPlot(const io::ToolContour& contour);
 
-// Writes forces.png/.csv, tool_contour_pressure.png, tool_contour_abrasion.png and
+// Broken bonds by failure mode against the distance of their midpoint from the tool's edge, in
+// bins of bin_um (the outflow cuts left out).
+LinePlot failureCensusPlot(const io::FailureCensus& census, double bin_um);
+
+// Writes forces.png/.csv, failures.png, tool_contour_pressure.png, tool_contour_abrasion.png and
 // tool_contour.csv into out_dir (skipping series the file lacks); returns the files written.
 std::vector<std::string> writeRunPlots(const io::RunReader& run, const std::string& out_dir,
                                        int width_px = 960, int height_px = 540);

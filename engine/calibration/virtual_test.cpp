@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/run/cutting_setup.h"
+#include "engine/calibration/test_specimen.h"
 #include "engine/run/simulation.h"
 #include "engine/run/time_step.h"
-#include "engine/specimen/lattice_builder.h"
 
 namespace chipdem {
 
@@ -15,6 +14,8 @@ const char* virtualTestName(VirtualTestKind k) {
     case VirtualTestKind::LongitudinalTension: return "longitudinal-tension";
     case VirtualTestKind::TransverseTension: return "transverse-tension";
     case VirtualTestKind::InPlaneShear: return "in-plane-shear";
+    case VirtualTestKind::LongitudinalCompression: return "longitudinal-compression";
+    case VirtualTestKind::TransverseCompression: return "transverse-compression";
   }
   return "?";
 }
@@ -36,20 +37,9 @@ Specimen buildSpecimen(const SceneSpec& scene, VirtualTestKind kind, const Virtu
   const double d = scene.specimen.disc_diameter_um * 1e-6;
   const bool shear = kind == VirtualTestKind::InPlaneShear;
   const double width = o.discs_along * d, height = o.discs_across * d, grip = o.grip_discs * d;
-  LatticeSpec lattice;
-  lattice.disc_diameter = d;
-  lattice.fibre_orientation_rad = kind == VirtualTestKind::TransverseTension ? M_PI / 2 : 0.0;
-  lattice.fibre_volume_fraction = scene.specimen.fibre_volume_fraction;
-  lattice.width = width;
-  lattice.height = height;
-  lattice.clamp_band = 0;
-  lattice.fibre_density = scene.specimen.fibre_density_kg_per_m3 * scene.numerics.mass_scaling_factor;
-  lattice.matrix_density = scene.specimen.matrix_density_kg_per_m3 * scene.numerics.mass_scaling_factor;
-  lattice.thickness = d;
+  const bool across_fibres = kind == VirtualTestKind::TransverseTension || kind == VirtualTestKind::TransverseCompression;
   World& w = s.world;
-  w.thickness = d;
-  buildLattice(lattice, w);
-  applyMaterial(scene, w);
+  buildTestSpecimen(scene, width, height, across_fibres ? M_PI / 2 : 0.0, w);
   // Grips: bands at the ends of the load path (x for tension, y for shear).
   for (std::size_t i = 0; i < w.particles.size(); ++i) {
     const double coord = shear ? w.particles.y[i] : w.particles.x[i];
@@ -94,11 +84,15 @@ double gripReaction(const World& w, const std::vector<std::int32_t>& grip) {
   return f;
 }
 
-// Least-squares slope of the curve between 10 % and 50 % of the peak, before the peak.
+// Least-squares slope of the curve over the standards' chord: 0.1-0.3 % strain in tension and
+// compression (ASTM D3039, D6641), 0.2-0.6 % shear strain in shear (ASTM D3518), before the
+// peak; a material that softens or hardens past its strength does not move it.
 double initialModulus(const StressStrainCurve& c, std::size_t peak) {
+  const bool shear = c.kind == VirtualTestKind::InPlaneShear;
+  const double from = shear ? 2e-3 : 1e-3, to = shear ? 6e-3 : 3e-3;
   double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (std::size_t k = 0; k <= peak; ++k) {
-    if (c.stress_MPa[k] < 0.1 * c.strength_MPa || c.stress_MPa[k] > 0.5 * c.strength_MPa) continue;
+    if (c.strain[k] < from || c.strain[k] > to) continue;
     n += 1;
     sx += c.strain[k];
     sy += c.stress_MPa[k];
@@ -122,7 +116,9 @@ StressStrainCurve runVirtualTest(const SceneSpec& scene, VirtualTestKind kind,
   params.max_overlap_fraction = 1.0;
   // The wave that carries the load: along the fibre bonds in longitudinal tension, across the
   // interface bonds otherwise (bar wave speed of the bond, E b / d over the density).
-  const bool along_fibres = kind == VirtualTestKind::LongitudinalTension;
+  const bool along_fibres =
+      kind == VirtualTestKind::LongitudinalTension || kind == VirtualTestKind::LongitudinalCompression;
+  const double sense = isCompression(kind) ? -1.0 : 1.0;
   const BeamSection& carrier = w.bonds.sections[static_cast<int>(along_fibres ? BondType::Fibre : BondType::Interface)];
   const double density = (along_fibres ? scene.specimen.fibre_density_kg_per_m3 : scene.specimen.matrix_density_kg_per_m3) *
                          scene.numerics.mass_scaling_factor;
@@ -130,7 +126,7 @@ StressStrainCurve runVirtualTest(const SceneSpec& scene, VirtualTestKind kind,
   const double wave_speed = std::sqrt(carrier.youngs_modulus * carrier.width / d / density);
   const double transit = s.gauge / wave_speed;
   const double strain_rate = o.strain_per_transit / transit;
-  const double speed = strain_rate * s.gauge;
+  const double speed = sense * strain_rate * s.gauge;
   // Affine start: every disc moves as the homogeneous strain field of the grips prescribes.
   const double origin = s.gauge_start;
   for (std::size_t i = 0; i < w.particles.size(); ++i) {
@@ -162,8 +158,8 @@ StressStrainCurve runVirtualTest(const SceneSpec& scene, VirtualTestKind kind,
     broken += static_cast<long>(sim.lastBroken().size());
     if (k % every != 0 && k != steps) return true;
     const double reaction = 0.5 * (gripReaction(w, s.fixed_grip) - gripReaction(w, s.moving_grip));
-    c.strain.push_back(speed * sim.time() / s.gauge);
-    c.stress_MPa.push_back(reaction / s.section * 1e-6);
+    c.strain.push_back(sense * speed * sim.time() / s.gauge);
+    c.stress_MPa.push_back(sense * reaction / s.section * 1e-6);
     c.broken_share.push_back(double(broken) / std::max<std::size_t>(1, w.bonds.size()));
     c.steps = k;
     if (c.stress_MPa.back() > peak) {

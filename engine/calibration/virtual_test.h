@@ -1,7 +1,7 @@
 #pragma once
 // Virtual material tests on the same bonded lattice the cutting scenes use: longitudinal
-// tension (fibres along the load), transverse tension (fibres across it) and in-plane shear
-// (fibres along the shear direction). Grips are clamped bands under prescribed motion; the
+// tension and compression (fibres along the load), transverse tension and compression (fibres
+// across it) and in-plane shear (fibres along the shear direction). Grips are clamped bands under prescribed motion; the
 // specimen starts with the affine velocity field of the grips' motion (no start-up wave); the
 // stress is the mean of the two grips' reactions over the specimen's section (the mean cancels
 // the drag of the mass-proportional damping, which loads the grips in opposite senses).
@@ -13,7 +13,12 @@
 
 namespace chipdem {
 
-enum class VirtualTestKind { LongitudinalTension, TransverseTension, InPlaneShear };
+enum class VirtualTestKind {
+  LongitudinalTension, TransverseTension, InPlaneShear, LongitudinalCompression, TransverseCompression
+};
+inline bool isCompression(VirtualTestKind k) {
+  return k == VirtualTestKind::LongitudinalCompression || k == VirtualTestKind::TransverseCompression;
+}
 const char* virtualTestName(VirtualTestKind k);  // "longitudinal-tension", ...
 
 struct VirtualTestOptions {
@@ -35,10 +40,12 @@ struct VirtualTestOptions {
 
 struct StressStrainCurve {
   VirtualTestKind kind;
-  std::vector<double> strain;        // engineering strain (shear: engineering shear strain)
-  std::vector<double> stress_MPa;    // mean grip reaction / section
+  // Engineering strain (shear: engineering shear strain) and the mean grip reaction over the
+  // section, both positive in the test's own sense (compression positive in compression).
+  std::vector<double> strain;
+  std::vector<double> stress_MPa;
   std::vector<double> broken_share;  // share of the specimen's bonds broken so far
-  double modulus_GPa = 0;            // least-squares slope between 10 % and 50 % of the peak
+  double modulus_GPa = 0;            // least-squares slope over the standards' chord (initialModulus)
   // Peak stress before the first load drop of more than `drop_fraction`, within `max_strain`.
   double strength_MPa = 0;
   double strain_at_peak = 0;

@@ -53,7 +53,11 @@ void forEachArray(World& w, SimulationState& s, RunLoopState& r, F&& f) {
   BondArrays& b = w.bonds;
   f("bonds/broken", b.broken);
   f("failures/bond", b.failed_bond); f("failures/mode", b.failed_mode); f("failures/time", b.failed_time);
+  f("failures/axial_stress", b.failed_axial_stress); f("failures/bending_stress", b.failed_bending_stress);
+  f("failures/damage", b.failed_damage); f("failures/tool_dx", b.failed_tool_dx);
+  f("failures/tool_dy", b.failed_tool_dy);
   f("bonds/peak_failure_index", b.peak_failure_index);
+  f("bonds/damage", b.damage); f("bonds/crush_damage", b.crush_damage);
   PairList& c = w.pairs;
   f("pairs/i", c.i); f("pairs/j", c.j); f("pairs/bond", c.bond); f("pairs/spring", c.spring);
   f("pairs/offset", c.offset); f("pairs/incidence", c.incidence);
@@ -78,7 +82,9 @@ void forEachScalar(World& w, SimulationState& s, RunLoopState& r, F&& f) {
   f("tool_position_at_candidates_x", cx); f("tool_position_at_candidates_y", cy);
   f("contour_s_min", t.contour.s_min); f("contour_bin_width", t.contour.bin_width);
   f("time", s.time); f("steps", s.steps); f("list_builds", s.list_builds);
-  f("fracture_dissipated", s.fracture_dissipated); f("tool_work", s.tool_work);
+  f("fracture_mode_I", s.fracture.mode_I); f("fracture_mode_II", s.fracture.mode_II);
+  f("fracture_crushing", s.fracture.crushing); f("fracture_released", s.fracture.released);
+  f("tool_work", s.tool_work);
   f("external_work", s.external_work); f("tool_friction_dissipated", s.tool_friction_dissipated);
   f("tool_damping_dissipated", s.tool_damping_dissipated);
   f("active_particle_steps", s.active_particle_steps);
@@ -87,7 +93,6 @@ void forEachScalar(World& w, SimulationState& s, RunLoopState& r, F&& f) {
   f("outflow_momentum_x", o.momentum_x); f("outflow_momentum_y", o.momentum_y);
   f("outflow_energy", o.energy); f("outflow_fastest_speed", o.fastest_speed);
   f("outflow_fastest_disc", o.fastest_disc); f("outflow_fastest_step", o.fastest_step);
-  f("softening_dissipated", s.softening_dissipated);
   f("acc_F_c", r.acc_F_c); f("acc_F_t", r.acc_F_t); f("acc_steps", r.acc_steps);
   f("last_F_c", r.last_F_c); f("last_F_t", r.last_F_t); f("balance_error", r.balance_error);
   f("frames", r.frames); f("samples", r.samples); f("wall_s", r.wall_s);
@@ -290,8 +295,11 @@ void readCheckpointState(const std::string& path, World& w, SimulationState& s,
       c.offset.size() != n + 1 || c.incidence.size() > 2 * c.i.size())
     bad(path, "inconsistent pair list");
   const BondArrays& b = w.bonds;
-  if (b.failed_mode.size() != b.failed_bond.size() || b.failed_time.size() != b.failed_bond.size())
-    bad(path, "inconsistent failure list");
+  for (const std::size_t size : {b.failed_mode.size(), b.failed_time.size(), b.failed_axial_stress.size(),
+                                 b.failed_bending_stress.size(), b.failed_damage.size(), b.failed_tool_dx.size(), b.failed_tool_dy.size()})
+    if (size != b.failed_bond.size()) bad(path, "inconsistent failure list");
+  if (b.damage.size() != m || b.crush_damage.size() != m || b.peak_failure_index.size() != m)
+    bad(path, "inconsistent bond damage");
   for (const auto k : b.failed_bond)
     if (k < 0 || static_cast<std::size_t>(k) >= m || !b.broken[k]) bad(path, "failed bond out of range or intact");
   const auto& ct = w.tool.contour;

@@ -377,6 +377,26 @@ std::optional<BondTable> RunReader::readBonds() const {
   return b;
 }
 
+std::optional<FailureCensus> RunReader::readFailures() const {
+  SilenceHdf5Errors quiet;
+  if (!impl_->exists("/failures")) return std::nullopt;
+  FailureCensus f;
+  const std::string g = "/failures/";
+  f.bond = impl_->readArray<std::int32_t>(g + "bond", H5T_NATIVE_INT32, 0);
+  const std::size_t n = f.bond.size();
+  auto doubles = [&](const char* name) { return impl_->readArray<double>(g + name, H5T_NATIVE_DOUBLE, 0, n); };
+  f.time_s = doubles("time_s");
+  f.bond_type = impl_->readArray<std::uint8_t>(g + "bond_type", H5T_NATIVE_UINT8, 0, n);
+  f.mode = impl_->readArray<std::uint8_t>(g + "mode", H5T_NATIVE_UINT8, 0, n);
+  f.axial_stress_MPa = doubles("axial_stress_MPa");
+  f.bending_stress_MPa = doubles("bending_stress_MPa");
+  f.damage = doubles("damage");
+  f.tool_dx_um = doubles("tool_dx_um");
+  f.tool_dy_um = doubles("tool_dy_um");
+  f.tool_distance_um = doubles("tool_distance_um");
+  return f;
+}
+
 std::optional<EnergySeries> RunReader::readEnergy() const {
   SilenceHdf5Errors quiet;
   if (!impl_->exists("/energy")) return std::nullopt;

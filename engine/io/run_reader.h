@@ -120,6 +120,16 @@ struct BondTable {
   std::size_t size() const { return i.size(); }
 };
 
+// /failures: the census, one row per failure (written at the end of the run).
+struct FailureCensus {
+  std::vector<double> time_s;
+  std::vector<std::int32_t> bond;
+  std::vector<std::uint8_t> bond_type, mode;  // BondType; 1 tensile, 2 shear, 3 compressive, 4 outflow
+  std::vector<double> axial_stress_MPa, bending_stress_MPa, damage;
+  std::vector<double> tool_dx_um, tool_dy_um, tool_distance_um;
+  std::size_t size() const { return bond.size(); }
+};
+
 // /energy.
 struct EnergySeries {
   std::vector<double> time_s, kinetic_J_per_mm, bond_J_per_mm, contact_J_per_mm,
@@ -166,6 +176,7 @@ class RunReader {
   ToolPath readToolPath() const;
   ToolContour readToolContour() const;  // empty when /tool/contour is absent
   std::optional<BondTable> readBonds() const;
+  std::optional<FailureCensus> readFailures() const;  // absent in older or killed runs
   std::optional<EnergySeries> readEnergy() const;
   std::optional<RunSummary> readSummary() const;
 

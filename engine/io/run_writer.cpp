@@ -27,7 +27,9 @@ namespace {
 const char* kSampleSeries[] = {"time_s", "cut_length_mm", "F_c_N_per_mm", "F_t_N_per_mm"};
 const char* kEnergySeries[] = {"time_s", "kinetic_J_per_mm", "bond_J_per_mm", "contact_J_per_mm",
                                "damping_dissipated_J_per_mm", "friction_dissipated_J_per_mm",
-                               "fracture_dissipated_J_per_mm", "tool_work_J_per_mm",
+                               "fracture_dissipated_J_per_mm", "fracture_mode_I_J_per_mm",
+                               "fracture_mode_II_J_per_mm", "fracture_crushing_J_per_mm",
+                               "fracture_released_J_per_mm", "tool_work_J_per_mm",
                                "outflow_J_per_mm", "balance_error"};
 }  // namespace
 
@@ -90,7 +92,7 @@ void copyUpToCheckpoint(hid_t from, hid_t to, const RunWriter::Resume& r) {
     h5::copyAttributes(src_root, dst_root);
   }
   for (const std::string& name : h5::linkNames(from)) {
-    if (name == "summary" || name == "bonds" || name == "frames") continue;
+    if (name == "summary" || name == "bonds" || name == "failures" || name == "frames") continue;
     if (name != "tool") {
       h5::copyObject(from, name, to);
       continue;
@@ -250,6 +252,12 @@ void RunWriter::flushSamples() {
                     column([&](auto& s) { return k * s.energy.friction_dissipated; }));
   h5::appendDoubles(e, "fracture_dissipated_J_per_mm",
                     column([&](auto& s) { return k * s.energy.fracture_dissipated; }));
+  h5::appendDoubles(e, "fracture_mode_I_J_per_mm", column([&](auto& s) { return k * s.energy.fracture.mode_I; }));
+  h5::appendDoubles(e, "fracture_mode_II_J_per_mm", column([&](auto& s) { return k * s.energy.fracture.mode_II; }));
+  h5::appendDoubles(e, "fracture_crushing_J_per_mm",
+                    column([&](auto& s) { return k * s.energy.fracture.crushing; }));
+  h5::appendDoubles(e, "fracture_released_J_per_mm",
+                    column([&](auto& s) { return k * s.energy.fracture.released; }));
   h5::appendDoubles(e, "tool_work_J_per_mm", column([&](auto& s) { return k * s.energy.tool_work; }));
   h5::appendDoubles(e, "outflow_J_per_mm", column([&](auto& s) { return k * s.energy.outflow; }));
   h5::appendDoubles(e, "balance_error", column([](auto& s) { return s.balance_error; }));
@@ -312,6 +320,34 @@ void RunWriter::writeBonds(const BondArrays& b) {
   }
   h5::writeDataset(g, "broken_time_s", broken_time);
   h5::writeDataset(g, "failure_mode", mode);
+  writeFailures(b);
+}
+
+// The failure census, one row per failure in the order they happened (outflow cuts included,
+// as mode 4).
+void RunWriter::writeFailures(const BondArrays& b) {
+  Handle g = h5::createGroup(file_, "failures");
+  const std::size_t n = b.failed_bond.size();
+  std::vector<std::uint8_t> type(n);
+  std::vector<double> axial(n), bending(n), dx(n), dy(n), distance(n);
+  for (std::size_t e = 0; e < n; ++e) {
+    type[e] = b.type[b.failed_bond[e]];
+    axial[e] = b.failed_axial_stress[e] * 1e-6;
+    bending[e] = b.failed_bending_stress[e] * 1e-6;
+    dx[e] = b.failed_tool_dx[e] * 1e6;
+    dy[e] = b.failed_tool_dy[e] * 1e6;
+    distance[e] = std::hypot(dx[e], dy[e]);
+  }
+  h5::writeDataset(g, "time_s", b.failed_time);
+  h5::writeDataset(g, "bond", b.failed_bond);
+  h5::writeDataset(g, "bond_type", type);
+  h5::writeDataset(g, "mode", b.failed_mode);
+  h5::writeDataset(g, "axial_stress_MPa", axial);
+  h5::writeDataset(g, "bending_stress_MPa", bending);
+  h5::writeDataset(g, "damage", b.failed_damage);
+  h5::writeDataset(g, "tool_dx_um", dx);
+  h5::writeDataset(g, "tool_dy_um", dy);
+  h5::writeDataset(g, "tool_distance_um", distance);
 }
 
 void RunWriter::writeContour(const ContourAccumulator& c, double duration_s, double thickness_m) {
@@ -349,6 +385,12 @@ void RunWriter::writeSummary(const RunSummary& r) {
   writeAttribute(g, "bonds_broken_tensile", r.bonds_broken_tensile);
   writeAttribute(g, "bonds_broken_shear", r.bonds_broken_shear);
   writeAttribute(g, "bonds_broken_compressive", r.bonds_broken_compressive);
+  writeAttribute(g, "bonds_broken_undamaged", r.bonds_broken_undamaged);
+  writeAttribute(g, "bonds_broken_near_tool_share", r.bonds_broken_near_tool_share);
+  writeAttribute(g, "fracture_mode_I_J_per_mm", r.fracture_mode_I_J_per_mm);
+  writeAttribute(g, "fracture_mode_II_J_per_mm", r.fracture_mode_II_J_per_mm);
+  writeAttribute(g, "fracture_crushing_J_per_mm", r.fracture_crushing_J_per_mm);
+  writeAttribute(g, "fracture_released_J_per_mm", r.fracture_released_J_per_mm);
   writeAttribute(g, "particles", r.particles);
   writeAttribute(g, "bonds", r.bonds);
   writeAttribute(g, "steps", r.steps);

@@ -47,7 +47,7 @@ class RunWriter {
   void addSample(const SampleRecord& s);
   void writeFrame(const World& world, double time_s, long step, double cut_length_m,
                   double F_c, double F_t);
-  void writeBonds(const BondArrays& bonds);
+  void writeBonds(const BondArrays& bonds);  // with /failures
   void writeContour(const ContourAccumulator& contour, double duration_s, double thickness_m);
   void writeSummary(const RunSummary& summary);
   void flush();
@@ -57,6 +57,7 @@ class RunWriter {
   const std::string& path() const { return path_; }
 
  private:
+  void writeFailures(const BondArrays& bonds);
   void flushSamples();
   std::string path_;
   h5::Handle file_;

@@ -68,6 +68,7 @@ template <bool kTurned>
     const double axial_stress = axial_elastic * b.inv_area[m];
     b.max_normal[m] = axial_stress + bending_stress;
     b.min_normal[m] = axial_stress - bending_stress;
+    b.axial_stress[m] = axial_stress;
     const double shear_force = (moment_i_elastic + moment_j_elastic) * inv_L0;
     b.shear[m] = std::abs(shear_force) * b.shear_stress_factor[m];
     b.dissipation_power[m] =
@@ -94,7 +95,7 @@ void copyInputs(const BeamBlock& from, int m, BeamBlock& to, int q) {
 void copyOutputs(const BeamBlock& from, int q, BeamBlock& to, int m) {
   for (auto field : {&BeamBlock::fx, &BeamBlock::fy, &BeamBlock::torque_i, &BeamBlock::torque_j,
                      &BeamBlock::dissipation_power, &BeamBlock::max_normal, &BeamBlock::min_normal,
-                     &BeamBlock::shear, &BeamBlock::stress_transverse, &BeamBlock::stress_shear,
+                     &BeamBlock::axial_stress, &BeamBlock::shear, &BeamBlock::stress_transverse, &BeamBlock::stress_shear,
                      &BeamBlock::general})
     (to.*field)[m] = (from.*field)[q];
 }
@@ -158,8 +159,8 @@ __attribute__((target_clones("avx512f", "avx2", "default")))
 void screenBlockFailures(BeamBlock& b, int n) {
   for (int m = 0; m < n; ++m) {
     // compressionIndex, and failureIndex's larger of the two ratios (its comparison, its order).
-    const double compression = -b.min_normal[m] * b.compressive_r[m];
-    const double tensile = b.max_normal[m] * b.normal_r[m];
+    const double compression = -b.axial_stress[m] * b.compressive_r[m];
+    const double tensile = (b.max_normal[m] < 0 ? 0.0 : b.max_normal[m]) * b.normal_r[m];
     const double shear = b.shear[m] * b.shear_r[m];
     const double bond_stress = shear > tensile ? shear : tensile;
     // hashinTerms(...).index(): std::max(x, 0.0) is x < 0 ? 0 : x.

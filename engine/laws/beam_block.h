@@ -22,7 +22,7 @@ struct BeamBlock {
   double inv_area[kSize], bending_stress_factor[kSize], shear_stress_factor[kSize];
   // Outputs (BeamBondResult's fields of an undamaged bond; the damaged stresses are these).
   double fx[kSize], fy[kSize], torque_i[kSize], torque_j[kSize], dissipation_power[kSize];
-  double max_normal[kSize], min_normal[kSize], shear[kSize];
+  double max_normal[kSize], min_normal[kSize], axial_stress[kSize], shear[kSize];
   // The term of the disc stress at either end (fibrePlaneTerm of -rel/2 and the force on j).
   double stress_transverse[kSize], stress_shear[kSize];
   // Not 0: outside the shortcuts' ranges (or not finite); the outputs above are not the law's.
@@ -36,8 +36,9 @@ struct BeamBlock {
   double type[kSize], peak[kSize], disc_transverse[kSize], disc_shear[kSize];
   double normal_r[kSize], shear_r[kSize], compressive_r[kSize], on_discs[kSize];
   // Its outputs: the failure index under the type's rule, and not 0 when the bond stays quiet:
-  // in the shortcuts' ranges, undamaged and below both indices' 1 (the block's outputs are then
-  // the bond's, and only its peak may grow).
+  // in the shortcuts' ranges, undamaged (peak at most 1) and below 1 in both the rule's and the
+  // crushing index (of the axial stress) (the block's outputs are then the bond's, and only its
+  // peak may grow).
   double index[kSize], quiet[kSize];
 };
 

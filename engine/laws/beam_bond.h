@@ -7,7 +7,8 @@
 // angular momentum exactly. Damping is Kelvin-Voigt: each generalised strain s is replaced by
 // s + tau ds/dt in the forces only (energy and stress use the elastic part).
 // Damage D (see bond_softening.h) scales the bending and the tensile axial stiffness by 1 - D;
-// axial compression stays undamaged, so a damaged bond still closes like an intact one.
+// the crushing damage D_c scales the compressive axial stiffness by 1 - D_c, so a bond cracked
+// in tension still closes like an intact one.
 #include <cmath>
 
 #include "engine/model/bond_arrays.h"
@@ -28,12 +29,15 @@ struct BeamBondResult {
   double torque_i, torque_j;
   double max_normal_stress;  // Pa: axial + bending, tension positive
   double min_normal_stress;  // Pa: axial - bending (most compressive fibre of the section)
+  double axial_stress;       // Pa: the section's mean, tension positive
   double shear_stress;       // Pa: peak of the rectangular section, 3V/(2A)
   double energy;             // J, elastic, of the damaged bond
   double dissipation_power;  // W, >= 0
   // Of the undamaged bond, for the failure index: the stresses above are the damaged ones.
   double effective_max_normal_stress, effective_min_normal_stress, effective_shear_stress;
+  double effective_axial_stress;
   double damageable_energy;  // J: the part of the undamaged energy that D scales
+  double crushable_energy;   // J: the part that D_c scales (the axial energy in compression)
 };
 
 // x wrapped to [-pi, pi]; glibc's std::remainder is slow enough to dominate the bond loop.
@@ -109,12 +113,17 @@ struct BeamSectionConstants {
         shear_stress_factor(1.5 / s.area()) {}
 };
 
+// Damage of one bond: D (opening and sliding) and D_c (crushing).
+struct BondDamage {
+  double opening = 0, crushing = 0;
+};
+
 namespace beam_detail {
 
 // The law at damage D; the bond loop evaluates undamaged bonds a block at a time with the same
 // expressions (beam_block.h).
 inline BeamBondResult evaluate(const BeamBondInput& in, const BeamSectionConstants& s,
-                               double damping_time, double damage) {
+                               double damping_time, BondDamage damage) {
   // Reciprocals once, then products.
   const double L = in.rel_position.norm(), inv_L = 1 / L, inv_L0 = 1 / in.rest_length;
   const Vec2 e = in.rel_position * inv_L;
@@ -132,8 +141,8 @@ inline BeamBondResult evaluate(const BeamBondInput& in, const BeamSectionConstan
   const double k_bend = s.bending_rigidity * inv_L0;
   const double tau = damping_time;
 
-  const double intact = 1 - damage;
-  const double axial_factor = stretch > 0 ? intact : 1.0;
+  const double intact = 1 - damage.opening;
+  const double axial_factor = stretch > 0 ? intact : 1 - damage.crushing;
   const double axial_elastic = k_axial * stretch;
   const double moment_i_elastic = k_bend * (4 * psi_i + 2 * psi_j);
   const double moment_j_elastic = k_bend * (2 * psi_i + 4 * psi_j);
@@ -150,6 +159,8 @@ inline BeamBondResult evaluate(const BeamBondInput& in, const BeamSectionConstan
   const double bending_stress =
       std::max(std::abs(moment_i_elastic), std::abs(moment_j_elastic)) * s.bending_stress_factor;
   const double axial_stress = axial_elastic * s.inv_area;
+  r.effective_axial_stress = axial_stress;
+  r.axial_stress = axial_factor * axial_stress;
   r.effective_max_normal_stress = axial_stress + bending_stress;
   r.effective_min_normal_stress = axial_stress - bending_stress;
   r.max_normal_stress = axial_factor * axial_stress + intact * bending_stress;
@@ -160,6 +171,7 @@ inline BeamBondResult evaluate(const BeamBondInput& in, const BeamSectionConstan
   const double axial_energy = 0.5 * k_axial * stretch * stretch;
   const double bending_energy = 2 * k_bend * (psi_i * psi_i + psi_i * psi_j + psi_j * psi_j);
   r.damageable_energy = (stretch > 0 ? axial_energy : 0.0) + bending_energy;
+  r.crushable_energy = stretch > 0 ? 0.0 : axial_energy;
   r.energy = axial_factor * axial_energy + intact * bending_energy;
   r.dissipation_power =
       tau * (axial_factor * k_axial * stretch_rate * stretch_rate +
@@ -171,11 +183,11 @@ inline BeamBondResult evaluate(const BeamBondInput& in, const BeamSectionConstan
 }  // namespace beam_detail
 
 inline BeamBondResult evaluateBeamBond(const BeamBondInput& in, const BeamSectionConstants& c,
-                                       double damping_time, double damage = 0) {
+                                       double damping_time, BondDamage damage = {}) {
   return beam_detail::evaluate(in, c, damping_time, damage);
 }
 inline BeamBondResult evaluateBeamBond(const BeamBondInput& in, const BeamSection& s,
-                                       double damping_time, double damage = 0) {
+                                       double damping_time, BondDamage damage = {}) {
   return evaluateBeamBond(in, BeamSectionConstants(s), damping_time, damage);
 }
 

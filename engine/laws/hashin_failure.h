@@ -2,8 +2,9 @@
 // Failure of a bond on the continuum stress around it (FailureRule::HashinMatrix): Hashin's
 // matrix mode on the mean stress of the bond's two discs in the fibre frame,
 //   f = sqrt( (max(sigma_22, 0) / Y_T)^2 + (tau_12 / S_12)^2 ),
-// rupturing (brittle) at f >= 1. Transverse compression does not fail the matrix here; crushing
-// stays the bond's own compressive stress (bond_softening.h), as in every rule. Why: with bonds
+// softening past f = 1 with the mixed-mode energy of its two terms (bond_softening.h).
+// Transverse compression does not fail the matrix here; crushing stays the bond's own axial
+// compression (bond_softening.h), as in every rule. Why: with bonds
 // failing on their own stress the lattice ties S12 / Y_T to about 0.58 whatever the bond
 // strengths (docs/calibration.md); on the disc stress the two strengths are set independently.
 #include <algorithm>
@@ -53,12 +54,12 @@ inline double hashinMatrixIndex(const FibreFrameStress& s, double transverse_str
 }
 
 // The failure index of a HashinMatrix bond: the mode is the larger of the two terms; crushing
-// from the bond's undamaged most compressive stress, Pa.
-inline FailureIndex hashinFailureIndex(const FibreFrameStress& local, double min_normal,
+// from the bond's undamaged axial stress, Pa.
+inline FailureIndex hashinFailureIndex(const FibreFrameStress& local, double axial,
                                        const StrengthReciprocals& s) {
   const HashinTerms t = hashinTerms(local, s);
   return {t.index(), t.transverse >= t.shear ? FailureMode::Tensile : FailureMode::Shear,
-          compressionIndex(min_normal, s)};
+          compressionIndex(axial, s), modeIIShare(t.transverse, t.shear)};
 }
 
 }  // namespace chipdem

@@ -34,6 +34,8 @@ std::size_t BondArrays::add(std::int32_t a, std::int32_t b, BondType t, double l
   rest_geometry.push_back(restGeometryIndex(length, dir_x, dir_y));
   broken.push_back(0);
   peak_failure_index.push_back(0.0);
+  damage.push_back(0.0);
+  crush_damage.push_back(0.0);
   return i.size() - 1;
 }
 
@@ -54,10 +56,15 @@ double BondArrays::brokenTime(std::size_t k) const {
   return e < 0 ? std::numeric_limits<double>::quiet_NaN() : failed_time[e];
 }
 
-void BondArrays::addFailure(std::int32_t k, FailureMode mode, double time) {
+void BondArrays::addFailure(std::int32_t k, FailureMode mode, double time, const FailureCensus& census) {
   failed_bond.push_back(k);
   failed_mode.push_back(static_cast<std::uint8_t>(mode));
   failed_time.push_back(time);
+  failed_axial_stress.push_back(census.axial_stress);
+  failed_bending_stress.push_back(census.bending_stress);
+  failed_damage.push_back(census.damage);
+  failed_tool_dx.push_back(census.tool_dx);
+  failed_tool_dy.push_back(census.tool_dy);
 }
 
 }  // namespace chipdem

@@ -31,16 +31,17 @@ struct BeamSection {
   double tensile_strength = 0;   // Pa
   double shear_strength = 0;     // Pa
   double compressive_strength = 0;  // Pa
-  double fracture_energy = 0;    // J/m^2 of crack face (G_c); 0: brittle
+  // Fracture energies per area of the section, J/m^2 (0: brittle in that mode): opening (mode
+  // I), sliding (mode II), and crushing of the section in compression; the mixed-mode energy
+  // is Benzeggagh-Kenane's with mixed_mode_exponent (bond_softening.h).
+  double fracture_energy_mode_I = 0;
+  double fracture_energy_mode_II = 0;
+  double mixed_mode_exponent = 2;
+  double crushing_fracture_energy = 0;
   FailureRule failure_rule = FailureRule::BondStress;
   double transverse_strength = 0;      // Pa, Y_T of the HashinMatrix rule
   double in_plane_shear_strength = 0;  // Pa, S12 of the HashinMatrix rule
   double area() const { return width * thickness; }
-  // Opening over which the stress softens to zero in uniaxial tension, 2 G_c E / sigma_T^2
-  // (the crack-band length: G_c per crack area spread over the bond's length).
-  double softeningLength() const {
-    return 2 * fracture_energy * youngs_modulus / (tensile_strength * tensile_strength);
-  }
   double secondMoment() const { return thickness * width * width * width / 12.0; }
 };
 
@@ -55,15 +56,29 @@ struct BondArrays {
   };
   StaggeredVector<std::int32_t> rest_geometry;  // by bond
   std::vector<RestGeometry> rest_geometries;    // the distinct ones
-  StaggeredVector<std::uint8_t> broken;         // 1 once failed (irreversible)
+  // Not 0 once failed (irreversible): kBrokenCrushed when the section crushed (its faces touch
+  // with World::crushed_contact), else kBroken.
+  static constexpr std::uint8_t kBroken = 1, kBrokenCrushed = 2;
+  StaggeredVector<std::uint8_t> broken;
   // The failures in the order they happened (by step, then by bond): few bonds break, so the
   // mode and time are kept per failure, not per bond.
   std::vector<std::int32_t> failed_bond;
   std::vector<std::uint8_t> failed_mode;  // FailureMode
   std::vector<double> failed_time;        // s
-  // Softening: the largest failure index reached so far (1 = strength reached; damage grows
-  // beyond it). The energy the damage dissipates is summed per step (Simulation).
+  // The census of each failure: the undamaged section's axial stress and bending stress at
+  // rupture, Pa, the bond's damage before the step it ruptured in, and where its midpoint lay
+  // from the tool's edge (its local origin, on the machined surface), m (NaN without a tool).
+  struct FailureCensus {
+    double axial_stress = 0, bending_stress = 0, damage = 0, tool_dx = 0, tool_dy = 0;
+  };
+  std::vector<double> failed_axial_stress, failed_bending_stress, failed_damage, failed_tool_dx, failed_tool_dy;
+  // Softening (bond_softening.h): the largest failure or crushing index reached so far (the
+  // block's screen: at most 1, the bond is undamaged), the damage of opening and sliding (scales
+  // the bending and the tensile axial stiffness) and that of crushing (the compressive axial
+  // stiffness), each in [0, 1), irreversible. The energy they dissipate is summed per step.
   StaggeredVector<double> peak_failure_index;
+  StaggeredVector<double> damage;
+  StaggeredVector<double> crush_damage;
   // Nothing per bond is written for the rest of the step: the bond phase adds its forces,
   // torques, damping and disc-stress terms straight into the discs' sums, and the frames
   // evaluate the bond stress again (engine/run/bond_state.h).
@@ -84,7 +99,7 @@ struct BondArrays {
   // Bond k's failure: Intact and NaN while it holds (a search of the failures: not for loops).
   FailureMode failureMode(std::size_t k) const;
   double brokenTime(std::size_t k) const;
-  void addFailure(std::int32_t k, FailureMode mode, double time);
+  void addFailure(std::int32_t k, FailureMode mode, double time, const FailureCensus& census);
   std::size_t add(std::int32_t a, std::int32_t b, BondType t, double length, double dir_x,
                   double dir_y);
 

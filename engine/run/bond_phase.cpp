@@ -31,14 +31,12 @@ namespace {
 struct BondTypeConstants {
   std::array<BeamSectionConstants, kBondTypeCount> section;
   std::array<StrengthReciprocals, kBondTypeCount> strengths;
-  std::array<double, kBondTypeCount> softening_length;
   BlockTypeTable block;  // the block's (selectTypeConstants)
   explicit BondTypeConstants(const BondArrays& b) {
     static_assert(kBondTypeCount == 3, "BlockTypeTable holds three types");
     for (int type = 0; type < kBondTypeCount; ++type) {
       section[type] = BeamSectionConstants(b.sections[type]);
       strengths[type] = StrengthReciprocals(b.sections[type]);
-      softening_length[type] = effectiveSofteningLength(b.sections[type]);
       const BeamSectionConstants& c = section[type];
       block.axial_rigidity[type] = c.axial_rigidity;
       block.bending_rigidity[type] = c.bending_rigidity;
@@ -113,8 +111,9 @@ BeamBondResult blockResult(const BeamBlock& block, int m) {
   r.torque_j = block.torque_j[m];
   r.max_normal_stress = r.effective_max_normal_stress = block.max_normal[m];
   r.min_normal_stress = r.effective_min_normal_stress = block.min_normal[m];
+  r.axial_stress = r.effective_axial_stress = block.axial_stress[m];
   r.shear_stress = r.effective_shear_stress = block.shear[m];
-  r.energy = r.damageable_energy = std::numeric_limits<double>::quiet_NaN();
+  r.energy = r.damageable_energy = r.crushable_energy = std::numeric_limits<double>::quiet_NaN();
   r.dissipation_power = block.dissipation_power[m];
   return r;
 }
@@ -199,10 +198,10 @@ void Simulation::bondLoop(int t, int threads) {
       const bool i_asleep = partial && p.asleep[i], j_asleep = partial && p.asleep[j];
       const StrengthReciprocals& strengths = types.strengths[type];
       // From the undamaged bond's stresses, Pa.
-      const auto failureOf = [&](double max_normal, double min_normal, double shear) {
+      const auto failureOf = [&](double max_normal, double axial, double shear) {
         return section.failure_rule == FailureRule::BondStress
-                   ? failureIndex(max_normal, min_normal, shear, strengths)
-                   : hashinFailureIndex(bondFibrePlaneStress(p, i, j), min_normal, strengths);
+                   ? failureIndex(max_normal, axial, shear, strengths)
+                   : hashinFailureIndex(bondFibrePlaneStress(p, i, j), axial, strengths);
       };
       // The force on j, the end torques and the damping power into the awake ends' sums. Next
       // to a sleeping disc the awake one books the whole of the bond's dissipation, and the
@@ -222,49 +221,85 @@ void Simulation::bondLoop(int t, int threads) {
         return;
       }
       const BeamSectionConstants& c = types.section[type];
-      // Brittle types (no softening length) rupture at 1: no division.
-      const double kappa_f =
-          types.softening_length[type] > 0 ? ruptureIndex(types.softening_length[type], block.rest_length[m]) : 1.0;
-      const double kappa_before = b.peak_failure_index[k];
-      const double damage_before = softeningDamage(kappa_before, kappa_f);
+      const BondDamage before{b.damage[k], b.crush_damage[k]};
       const double tau = b.damping_time_by_type[type];
-      // Damaged, beyond the shortcuts' ranges, or at its strength. An undamaged bond in range
-      // keeps the block's forces; the energies are evaluated only if it breaks or softens.
-      bool from_block = damage_before == 0 && !block.general[m];
-      BeamBondResult r = from_block ? blockResult(block, m)
-                                    : evaluateBeamBond(blockInput(block, m), c, tau, damage_before);
+      // Undamaged and in the shortcuts' ranges: the block's forces stand unless the damage grows
+      // (the energies are evaluated only then).
+      bool from_block = before.opening == 0 && before.crushing == 0 && !block.general[m];
+      BeamBondResult r = from_block ? blockResult(block, m) : evaluateBeamBond(blockInput(block, m), c, tau, before);
       const auto energies = [&]() -> const BeamBondResult& {
-        if (from_block) r = evaluateBeamBond(blockInput(block, m), c, tau, damage_before);
+        if (from_block) r = evaluateBeamBond(blockInput(block, m), c, tau, before);
         from_block = false;
         return r;
       };
       const FailureIndex f =
-          failureOf(r.effective_max_normal_stress, r.effective_min_normal_stress, r.effective_shear_stress);
-      const FailureMode rupture = ruptureMode(f, kappa_f);
-      if (rupture != FailureMode::Intact) {
-        b.broken[k] = 1;
-        b.peak_failure_index[k] = std::max(kappa_before, f.value);
-        // The compression part stays as crack-face contact energy (see World::crack_contact).
+          failureOf(r.effective_max_normal_stress, r.effective_axial_stress, r.effective_shear_stress);
+      const double peak_before = b.peak_failure_index[k];
+      b.peak_failure_index[k] = std::max({peak_before, f.value, f.compression});
+      DamageGrowth opening, crushing;
+      opening.damage = before.opening;
+      crushing.damage = before.crushing;
+      if (f.value > 1) {
+        const BeamBondResult& e = energies();
+        opening = growDamage(f.value, e.damageable_energy,
+                             mixedModeToughness(section, f.mode_II_share) * c.area, before.opening);
+      }
+      if (f.compression > 1) {
+        const BeamBondResult& e = energies();
+        crushing = growDamage(f.compression, e.crushable_energy, section.crushing_fracture_energy * c.area,
+                              before.crushing);
+      }
+      // A sheared crack carries no compression along a bond inclined across it (an opened one
+      // closes and does): sliding damage softens the compressive stiffness too, by its mode-II
+      // share, the stored compression it takes released.
+      const double sliding = f.mode_II_share * opening.damage;
+      if (sliding > crushing.damage && !crushing.ruptured) {
+        const BeamBondResult& e = energies();
+        crushing.released += (sliding - crushing.damage) * e.crushable_energy;
+        crushing.damage = sliding;
+        crushing.ruptured = crushing.damage >= 1;
+      }
+      if (opening.softening + opening.released + crushing.softening + crushing.released > 0)
+        softened.push_back({(1 - f.mode_II_share) * opening.softening, f.mode_II_share * opening.softening,
+                            crushing.softening, opening.released + crushing.released});
+      if (opening.ruptured || crushing.ruptured) {
+        const BeamBondResult& e = energies();
+        const FailureMode mode = crushing.ruptured && !opening.ruptured ? FailureMode::Compressive : f.mode;
+        b.broken[k] = mode == FailureMode::Compressive ? BondArrays::kBrokenCrushed : BondArrays::kBroken;
+        // What the damage left in the parts that did not rupture, less what the crack faces keep
+        // in contact (World::crack_contact, crushed_contact), is released with the bond.
         const double stretch = blockInput(block, m).rel_position.norm() - block.rest_length[m];
-        const double kept = stretch < 0 ? normalSpringEnergy(-stretch, w_.crack_contact[type]) : 0.0;
-        events.push_back({k, energies().energy - kept, rupture});
+        const ContactParams& faces =
+            mode == FailureMode::Compressive ? w_.crushed_contact[type] : w_.crack_contact[type];
+        const double kept = stretch < 0 ? normalSpringEnergy(-stretch, faces) : 0.0;
+        const double left = (opening.ruptured ? 0.0 : (1 - opening.damage) * e.damageable_energy) +
+                            (crushing.ruptured ? 0.0 : (1 - crushing.damage) * e.crushable_energy);
+        const double bending = e.effective_max_normal_stress - e.effective_axial_stress;
+        events.push_back({k, left - kept, mode, e.effective_axial_stress, bending,
+                          std::max(before.opening, before.crushing)});
         return;
       }
-      if (f.value > kappa_before && f.value > 1) {
-        // Damage grows: the energy it takes out of the bond is dissipated by fracture.
-        const double damage = softeningDamage(f.value, kappa_f);
-        softened.push_back((damage - damage_before) * energies().damageable_energy);
-        b.peak_failure_index[k] = f.value;
-        r = evaluateBeamBond(blockInput(block, m), c, tau, damage);
-      } else if (f.value > kappa_before) {
-        b.peak_failure_index[k] = f.value;
+      if (opening.damage > before.opening || crushing.damage > before.crushing) {
+        b.damage[k] = opening.damage;
+        b.crush_damage[k] = crushing.damage;
+        r = evaluateBeamBond(blockInput(block, m), c, tau, {opening.damage, crushing.damage});
+        from_block = false;
       }
       // The bond acts at its midpoint: from either end r (x) f = -(x_j - x_i)/2 (x) f_j.
+      // The disc stress the stress-based rule reads is the effective one: a damaged bond adds
+      // its undamaged force (the block's, in the shortcuts' ranges), so that its index keeps
+      // growing with the strain as the bond-stress rule's does and the softening runs to rupture.
       FibreFrameStress stress{0, 0};
-      if (kStress)
-        stress = from_block ? FibreFrameStress{block.stress_transverse[m], block.stress_shear[m]}
-                            : fibrePlaneTerm(-0.5 * Vec2(block.rx[m], block.ry[m]), r.force_on_j,
-                                             w_.fibre_direction);
+      if (kStress) {
+        if (from_block || !block.general[m]) {
+          stress = {block.stress_transverse[m], block.stress_shear[m]};
+        } else {
+          const Vec2 undamaged = opening.damage > 0 || crushing.damage > 0
+                                     ? evaluateBeamBond(blockInput(block, m), c, tau).force_on_j
+                                     : r.force_on_j;
+          stress = fibrePlaneTerm(-0.5 * Vec2(block.rx[m], block.ry[m]), undamaged, w_.fibre_direction);
+        }
+      }
       addBond(r.force_on_j.x(), r.force_on_j.y(), r.torque_i, r.torque_j, r.dissipation_power, stress);
     };
     // The i ends of consecutive bonds of one disc (the bonds are sorted by i) add in registers:

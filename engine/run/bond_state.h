@@ -21,9 +21,7 @@ inline BeamBondInput bondInput(const World& w, std::int32_t k) {
           Vec2(b.rest(k).dir_x, b.rest(k).dir_y), b.rest(k).length};
 }
 
-inline double bondDamage(const BondArrays& b, std::int32_t k) {
-  return softeningDamage(b.peak_failure_index[k], ruptureIndex(b.sections[b.type[k]], b.rest(k).length));
-}
+inline BondDamage bondDamage(const BondArrays& b, std::int32_t k) { return {b.damage[k], b.crush_damage[k]}; }
 
 // The bond's result at the current state (its damping at the current velocities).
 inline BeamBondResult evaluateBond(const World& w, std::int32_t k) {

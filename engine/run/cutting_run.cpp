@@ -36,10 +36,13 @@ struct SampleAccumulator {
   }
 };
 
-void countBroken(const BondArrays& b, RunSummary& s) {
+void countBroken(const BondArrays& b, double near_tool, RunSummary& s) {
+  long near = 0;
   for (std::size_t e = 0; e < b.failed_bond.size(); ++e) {
     if (b.failed_mode[e] == static_cast<std::uint8_t>(FailureMode::Outflow)) continue;  // not a failure
     ++s.bonds_broken;
+    if (b.failed_damage[e] == 0) ++s.bonds_broken_undamaged;
+    if (std::hypot(b.failed_tool_dx[e], b.failed_tool_dy[e]) <= near_tool) ++near;
     switch (static_cast<BondType>(b.type[b.failed_bond[e]])) {
       case BondType::Fibre: ++s.bonds_broken_fibre; break;
       case BondType::Matrix: ++s.bonds_broken_matrix; break;
@@ -50,6 +53,7 @@ void countBroken(const BondArrays& b, RunSummary& s) {
     if (mode == FailureMode::Shear) ++s.bonds_broken_shear;
     if (mode == FailureMode::Compressive) ++s.bonds_broken_compressive;
   }
+  s.bonds_broken_near_tool_share = s.bonds_broken > 0 ? double(near) / double(s.bonds_broken) : 0.0;
 }
 
 long chipParticles(const World& w, double surface_y) {
@@ -303,7 +307,12 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
   sum.mean_F_t_N_per_mm = ft.mean;
   sum.std_F_t_N_per_mm = ft.std_dev;
   sum.steady_samples = fc.samples;
-  countBroken(w.bonds, sum);
+  countBroken(w.bonds, 2 * scene.cut.depth_of_cut_mm * 1e-3, sum);
+  const FractureAccount& fracture = sim.fracture();
+  sum.fracture_mode_I_J_per_mm = fracture.mode_I * per_mm;
+  sum.fracture_mode_II_J_per_mm = fracture.mode_II * per_mm;
+  sum.fracture_crushing_J_per_mm = fracture.crushing * per_mm;
+  sum.fracture_released_J_per_mm = fracture.released * per_mm;
   sum.particles = static_cast<long>(w.particles.size());
   sum.bonds = static_cast<long>(w.bonds.size());
   sum.steps = sim.steps();

@@ -21,7 +21,10 @@ BeamSection sectionFrom(const BondTypeSpec& s, double diameter, double thickness
   b.tensile_strength = s.tensile_strength_MPa * 1e6;
   b.shear_strength = s.shear_strength_MPa * 1e6;
   b.compressive_strength = s.compressive_strength_MPa * 1e6;
-  b.fracture_energy = s.fracture_energy_J_per_m2;
+  b.fracture_energy_mode_I = s.fracture_energy_mode_I_J_per_m2;
+  b.fracture_energy_mode_II = s.fracture_energy_mode_II_J_per_m2;
+  b.mixed_mode_exponent = s.mixed_mode_exponent;
+  b.crushing_fracture_energy = s.crushing_fracture_energy_J_per_m2;
   const std::vector<std::string> rules = bondFailureRuleNames();
   const auto rule = std::find(rules.begin(), rules.end(), s.failure_rule);
   if (rule == rules.end()) throw std::invalid_argument("unknown bond failure rule \"" + s.failure_rule + "\"");

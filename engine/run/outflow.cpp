@@ -1,6 +1,7 @@
 // Simulation::applyOutflowBoundary (engine/run/outflow.h): sequential, in index order, so the
 // result does not depend on the thread count.
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "engine/run/diagnostics.h"
@@ -68,8 +69,8 @@ long Simulation::takeOutDiscsOutside() {
     for (std::int32_t e = w_.bond_offset[i]; e < w_.bond_offset[i + 1]; ++e) {
       const std::int32_t k = w_.bond_incidence[e] >> 1;
       if (b.broken[k]) continue;
-      b.broken[k] = 1;
-      b.addFailure(k, FailureMode::Outflow, time_);
+      b.broken[k] = BondArrays::kBroken;
+      b.addFailure(k, FailureMode::Outflow, time_, {0, 0, b.damage[k], std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()});
     }
   }
   outflow_.energy += stored_before - energy().stored();

@@ -17,6 +17,13 @@ struct RunSummary {
   long bonds_broken = 0, bonds_broken_fibre = 0, bonds_broken_matrix = 0,
        bonds_broken_interface = 0, bonds_broken_tensile = 0, bonds_broken_shear = 0,
        bonds_broken_compressive = 0;
+  // Of the failures: those that ruptured undamaged (brittle, at the strength), and the share
+  // within two depths of cut of the tool's edge.
+  long bonds_broken_undamaged = 0;
+  double bonds_broken_near_tool_share = 0;
+  // The fracture account by part (engine/run/simulation.h: FractureAccount).
+  double fracture_mode_I_J_per_mm = 0, fracture_mode_II_J_per_mm = 0, fracture_crushing_J_per_mm = 0,
+         fracture_released_J_per_mm = 0;
   long particles = 0, bonds = 0, steps = 0;
   long active_particle_steps = 0;  // discs integrated, summed over the steps (sleep saves the rest)
   double time_step_s = 0, simulated_time_s = 0, wall_time_s = 0, particle_steps_per_s = 0;

@@ -75,14 +75,13 @@ SimulationState Simulation::saveState() const {
   s.list_builds = list_builds_;
   s.x_at_build = x_at_build_;
   s.y_at_build = y_at_build_;
-  s.fracture_dissipated = fracture_dissipated_;
+  s.fracture = fracture_;
   s.tool_work = tool_work_;
   s.external_work = external_work_;
   s.tool_friction_dissipated = tool_friction_dissipated_;
   s.tool_damping_dissipated = tool_damping_dissipated_;
   s.active_particle_steps = active_particle_steps_;
   s.outflow = outflow_;
-  s.softening_dissipated = softening_dissipated_;
   return s;
 }
 
@@ -96,14 +95,13 @@ void Simulation::restoreState(const SimulationState& s) {
   list_builds_ = s.list_builds;
   x_at_build_ = s.x_at_build;
   y_at_build_ = s.y_at_build;
-  fracture_dissipated_ = s.fracture_dissipated;
+  fracture_ = s.fracture;
   tool_work_ = s.tool_work;
   external_work_ = s.external_work;
   tool_friction_dissipated_ = s.tool_friction_dissipated;
   tool_damping_dissipated_ = s.tool_damping_dissipated;
   active_particle_steps_ = s.active_particle_steps;
   outflow_ = s.outflow;
-  softening_dissipated_ = s.softening_dissipated;
   if (w_.particles.asleep.size() != n)
     throw std::invalid_argument("sleep flags for " + std::to_string(w_.particles.asleep.size()) +
                                 " of " + std::to_string(n) + " particles");
@@ -648,11 +646,12 @@ void Simulation::finishForces() {
   const double now = time_;
   last_broken_.clear();
   for (const ThreadScratch& s : thread_)
-    for (const double e : s.softened) softening_dissipated_ += e;
+    for (const FractureAccount& e : s.softened) fracture_.add(e);
   for (const ThreadScratch& s : thread_)
     for (const BreakRecord& e : s.broken) {
-      b.addFailure(e.bond, e.mode, now);
-      fracture_dissipated_ += e.released_energy;
+      const Vec2 from_tool = fromToolEdge(e.bond);
+      b.addFailure(e.bond, e.mode, now, {e.axial_stress, e.bending_stress, e.damage, from_tool.x(), from_tool.y()});
+      fracture_.released += e.released_energy;
       ++w_.particles.bonds_broken[b.i[e.bond]];
       ++w_.particles.bonds_broken[b.j[e.bond]];
       last_broken_.push_back({e.bond, now});
@@ -805,6 +804,13 @@ void Simulation::checkInvariants() {
   throw SimulationError(steps_, worst_particle, s.str());
 }
 
+Vec2 Simulation::fromToolEdge(std::int32_t k) const {
+  if (!w_.tool.shape) return Vec2(std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN());
+  const ParticleArrays& p = w_.particles;
+  const std::int32_t i = w_.bonds.i[k], j = w_.bonds.j[k];
+  return Vec2(0.5 * (p.x[i] + p.x[j]), 0.5 * (p.y[i] + p.y[j])) - w_.tool.position;
+}
+
 EnergySnapshot Simulation::energy() const {
   const ParticleArrays& p = w_.particles;
   EnergySnapshot e;
@@ -843,7 +849,8 @@ EnergySnapshot Simulation::energy() const {
   }
   e.damping_dissipated += tool_damping_dissipated_;
   e.friction_dissipated += tool_friction_dissipated_;
-  e.fracture_dissipated = softening_dissipated_ + fracture_dissipated_;
+  e.fracture = fracture_;
+  e.fracture_dissipated = fracture_.total();
   e.tool_work = tool_work_;
   e.external_work = external_work_;
   e.outflow = outflow_.energy;

@@ -25,11 +25,27 @@ struct SimulationParams {
   OutflowBoundary outflow;          // discs crossing it leave the model (off by default)
 };
 
+// The fracture account, J: the energy under the bonds' softening lines, by mode (an increment
+// split by its mode-II share), and of crushing; and what bonds released beyond those lines (a
+// step's discreteness while damage grows, and the whole stored energy of a brittle rupture).
+struct FractureAccount {
+  double mode_I = 0, mode_II = 0, crushing = 0, released = 0;
+  double softening() const { return mode_I + mode_II + crushing; }
+  double total() const { return softening() + released; }
+  void add(const FractureAccount& a) {
+    mode_I += a.mode_I;
+    mode_II += a.mode_II;
+    crushing += a.crushing;
+    released += a.released;
+  }
+};
+
 struct EnergySnapshot {
   double kinetic = 0, bond = 0, contact = 0;  // J, stored
   double damping_dissipated = 0, friction_dissipated = 0, fracture_dissipated = 0;  // J
   double tool_work = 0, external_work = 0;    // J, done on the particles
   double outflow = 0;                         // J, carried out through the outflow boundary
+  FractureAccount fracture;                   // fracture_dissipated by part
   double stored() const { return kinetic + bond + contact; }
   double dissipated() const { return damping_dissipated + friction_dissipated + fracture_dissipated; }
   // |stored + dissipated + outflow - work| relative to the larger of work and the accounted sum.
@@ -51,11 +67,11 @@ struct SimulationState {
   double time = 0;
   long steps = 0, list_builds = 0;
   StaggeredVector<double> x_at_build, y_at_build;
-  double fracture_dissipated = 0, tool_work = 0, external_work = 0;
+  FractureAccount fracture;
+  double tool_work = 0, external_work = 0;
   double tool_friction_dissipated = 0, tool_damping_dissipated = 0;
   long active_particle_steps = 0;
   OutflowAccount outflow;
-  double softening_dissipated = 0;
 };
 
 class Simulation {
@@ -74,8 +90,12 @@ class Simulation {
   // Bonds broken in the last step, ascending.
   const std::vector<BrokenBondEvent>& lastBroken() const { return last_broken_; }
   long neighbourListBuilds() const { return list_builds_; }
-  // The part of energy().fracture_dissipated that softening bonds dissipated, J.
-  double softeningDissipated() const { return softening_dissipated_; }
+  // The part of energy().fracture_dissipated under the bonds' softening lines, J.
+  double softeningDissipated() const { return fracture_.softening(); }
+  const FractureAccount& fracture() const { return fracture_; }
+  // Bond k's midpoint from the tool's local origin (its edge on the machined surface), m; NaN
+  // without a tool.
+  Vec2 fromToolEdge(std::int32_t k) const;
   // Sum over the steps of the discs integrated (all of them unless some sleep).
   long activeParticleSteps() const { return active_particle_steps_; }
   const ActiveSets& activeSets() const { return active_; }
@@ -201,6 +221,8 @@ class Simulation {
     std::int32_t bond;
     double released_energy;  // J
     FailureMode mode;
+    double axial_stress, bending_stress;  // Pa, of the undamaged section at rupture
+    double damage;                        // the larger of its two damages before this step
   };
   // The bond loop adds each bond's force, torques and damping straight into its discs' sums
   // (p.fx, p.fy, p.torque, p.damping_dissipated), in bond order: the order the gather summed them
@@ -239,7 +261,7 @@ class Simulation {
   // two cores writing into one line pass it back and forth at each write.
   struct alignas(64) ThreadScratch {
     std::vector<BreakRecord> broken;
-    std::vector<double> softened;  // J dissipated by damage growth, by bond
+    std::vector<FractureAccount> softened;  // by bond, where its damage grew
     std::vector<SharedBondTerm> shared_bonds;
     std::vector<SharedContactTerm> shared_contacts;
     double disp_sq = 0;  // the drift's largest displacement since the list build, squared, m^2
@@ -272,8 +294,8 @@ class Simulation {
   std::vector<CandidatePair> added_;      // scratch of addBrokenBondPairs
   double overlap_excess_ = 0;  // of the last step, m
   // Energy accounts not held per particle.
-  double fracture_dissipated_ = 0, tool_work_ = 0, external_work_ = 0;
-  double softening_dissipated_ = 0;  // J, the part of the fracture account from damage growth
+  double tool_work_ = 0, external_work_ = 0;
+  FractureAccount fracture_;
   double tool_friction_dissipated_ = 0, tool_damping_dissipated_ = 0;
   OutflowAccount outflow_;
   SleepController sleep_;

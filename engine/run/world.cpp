@@ -43,6 +43,11 @@ void World::finaliseBonds() {
   }
 }
 
+namespace {
+// Overlap, in radii, up to which crack faces compact as softly as the broken bond.
+constexpr double kCompactionOverlap = 0.25;
+}  // namespace
+
 void World::deriveCrackContacts() {
   for (int t = 0; t < kBondTypeCount; ++t) {
     const BeamSection& s = bonds.sections[t];
@@ -55,18 +60,34 @@ void World::deriveCrackContacts() {
       const double ratio = particle_contact.normal_stiffness > 0
                                ? particle_contact.tangential_stiffness / particle_contact.normal_stiffness
                                : 0.5;
-      // As stiff as the bond up to the overlap where it ruptures in pure compression (it crushes
-      // at its compressive strength, bond_softening.h), so a bond breaking under compression
-      // hands on its force and energy unchanged (a stiffer face there created energy and shot
-      // matrix discs out at hundreds of m/s); beyond it never softer than an ordinary contact,
-      // so crack faces do not interpenetrate more.
+      // As stiff as the bond in compression up to a quarter radius of overlap: a bond breaking
+      // under compression hands on its force and energy unchanged (a stiffer face there created
+      // energy and shot matrix discs out at hundreds of m/s), and a cracked or crushed region is
+      // not stiffer than the intact material (faces as stiff as an ordinary contact from the
+      // crushing strain on made a crushed interface nine times stiffer than its bond: the
+      // lattice hardened to 3x S12 in shear). Beyond, never softer than an ordinary contact, so
+      // compacted faces do not interpenetrate (with the bond's stiffness throughout they passed
+      // the overlap bound in the cut).
       const double k_bond = s.youngs_modulus * s.area() / length;
       c.soft_normal_stiffness = k_bond;
-      c.knee_overlap = s.compressive_strength / s.youngs_modulus * length;
+      c.knee_overlap = std::max(s.compressive_strength / s.youngs_modulus * length, kCompactionOverlap * 0.5 * length);
       c.normal_stiffness = std::max(k_bond, particle_contact.normal_stiffness);
       c.tangential_stiffness = ratio * c.normal_stiffness;
     }
     crack_contact[t] = c;
+    // A section crushed by softening ruptures with its compressive stress at 0, at the overlap
+    // 2 G_crush / sigma_C of a proportional crush (bond_softening.h): its faces carry nothing up
+    // to there (the crushed material's set), then as a crack face. A brittle crush (G A at most
+    // the energy at the strength) hands on its force as a crack does.
+    crushed_contact[t] = c;
+    if (length > 0 && s.compressive_strength > 0) {
+      const double onset_energy_per_area =
+          0.5 * s.compressive_strength * s.compressive_strength / s.youngs_modulus * length;
+      if (s.crushing_fracture_energy > onset_energy_per_area) {
+        crushed_contact[t].soft_normal_stiffness = 0;
+        crushed_contact[t].knee_overlap = 2 * s.crushing_fracture_energy / s.compressive_strength;
+      }
+    }
   }
 }
 

@@ -53,6 +53,8 @@ struct World {
   // particle contact's, if stiffer), so a bond that fails in compression hands its compression
   // energy on to the contact instead of releasing a disc pair deep in overlap.
   std::array<ContactParams, kBondTypeCount> crack_contact{};
+  // Faces of a section crushed by softening (deriveCrackContacts).
+  std::array<ContactParams, kBondTypeCount> crushed_contact{};
   double thickness = 0;  // out-of-plane thickness, m
   // Unit fibre axis of the lattice (buildLattice): the frame of the stress-based failure rules.
   Vec2 fibre_direction{1, 0};
@@ -66,7 +68,9 @@ struct World {
   // Sets crack_contact from the bond sections and particle_contact's other parameters.
   void deriveCrackContacts();
   const ContactParams& contactLawFor(std::int32_t bond) const {
-    return bond >= 0 ? crack_contact[bonds.type[bond]] : particle_contact;
+    if (bond < 0) return particle_contact;
+    const int type = bonds.type[bond];
+    return bonds.broken[bond] == BondArrays::kBrokenCrushed ? crushed_contact[type] : crack_contact[type];
   }
 };
 

@@ -71,16 +71,30 @@ void appendBondTypeKeys(std::vector<KeyDescriptor>& k, const std::string& table,
   k.push_back(numberKey(prefix + "compressive_strength_MPa",
                         [](SceneSpec& s) -> double& { return (s.bonds.*Type).compressive_strength_MPa; },
                         between(excl(0), incl(100000)),
-                        what + ": maximum compressive normal stress (axial + bending) before failure, MPa"));
-  k.push_back(numberKey(prefix + "fracture_energy_J_per_m2",
-                        [](SceneSpec& s) -> double& { return (s.bonds.*Type).fracture_energy_J_per_m2; },
+                        what + ": maximum compressive axial stress of the section before it crushes, MPa"));
+  k.push_back(numberKey(prefix + "fracture_energy_mode_I_J_per_m2",
+                        [](SceneSpec& s) -> double& { return (s.bonds.*Type).fracture_energy_mode_I_J_per_m2; },
                         between(incl(0), incl(1e6)),
-                        what + ": fracture energy G_c dissipated by softening past the strength, "
-                               "J/m^2 of crack (0: brittle)"));
+                        what + ": mode-I (opening) fracture energy G_Ic dissipated by softening past the "
+                               "strength, J/m^2 of the section (0: brittle)"));
+  k.push_back(numberKey(prefix + "fracture_energy_mode_II_J_per_m2",
+                        [](SceneSpec& s) -> double& { return (s.bonds.*Type).fracture_energy_mode_II_J_per_m2; },
+                        between(incl(0), incl(1e6)),
+                        what + ": mode-II (sliding) fracture energy G_IIc, J/m^2 of the section (0: brittle)"));
+  k.push_back(numberKey(prefix + "mixed_mode_exponent",
+                        [](SceneSpec& s) -> double& { return (s.bonds.*Type).mixed_mode_exponent; },
+                        between(incl(0.5), incl(5)),
+                        what + ": Benzeggagh-Kenane exponent eta of the mixed-mode energy "
+                               "G_Ic + (G_IIc - G_Ic) (G_II/G)^eta, 1 (carbon/epoxy 1.4-2.3)"));
+  k.push_back(numberKey(prefix + "crushing_fracture_energy_J_per_m2",
+                        [](SceneSpec& s) -> double& { return (s.bonds.*Type).crushing_fracture_energy_J_per_m2; },
+                        between(incl(0), incl(1e6)),
+                        what + ": energy dissipated by crushing of the section past the compressive "
+                               "strength, J/m^2 of the section (0: brittle)"));
   k.push_back(nameKey(prefix + "failure_rule", [](SceneSpec& s) -> std::string& { return (s.bonds.*Type).failure_rule; },
                       bondFailureRuleNames,
                       what + ": what fails it: \"bond-stress\" (its own normal and shear stress) or "
-                             "\"hashin-matrix\" (Hashin's matrix mode on its discs' mean stress, brittle)"));
+                             "\"hashin-matrix\" (Hashin's matrix mode on its discs' mean stress)"));
   k.push_back(numberKey(prefix + "transverse_strength_MPa",
                         [](SceneSpec& s) -> double& { return (s.bonds.*Type).transverse_strength_MPa; },
                         between(excl(0), incl(100000)),

@@ -11,14 +11,26 @@ struct BondTypeSpec {
   double beam_width_ratio = 1;     // beam width b = ratio * disc diameter
   double tensile_strength_MPa = 0; // max normal stress (axial + bending) before failure
   double shear_strength_MPa = 0;   // max shear stress before failure
-  double compressive_strength_MPa = 0;  // max compressive normal stress (axial + bending)
-  double fracture_energy_J_per_m2 = 0;  // G_c; 0 = brittle (fails at the strength)
+  double compressive_strength_MPa = 0;  // max compressive axial stress of the section
   // "bond-stress": the bond's own stresses against the strengths above; "hashin-matrix": the
-  // mean disc stress in the fibre frame against the two below (brittle, no fracture energy).
+  // mean disc stress in the fibre frame against the two below.
   std::string failure_rule = "bond-stress";
   double transverse_strength_MPa = 76;       // Y_T of hashin-matrix
   double in_plane_shear_strength_MPa = 85;   // S12 of hashin-matrix
+  // Softening past the strength (bond_softening.h), J/m^2 of the section; 0: brittle.
+  double fracture_energy_mode_I_J_per_m2 = 0;
+  double fracture_energy_mode_II_J_per_m2 = 0;
+  double mixed_mode_exponent = 1.75;  // Benzeggagh-Kenane's eta
+  double crushing_fracture_energy_J_per_m2 = 0;
 };
+
+// A bond type's spec with its fracture energies (J/m^2) set.
+inline BondTypeSpec withToughness(BondTypeSpec b, double mode_I, double mode_II, double crushing) {
+  b.fracture_energy_mode_I_J_per_m2 = mode_I;
+  b.fracture_energy_mode_II_J_per_m2 = mode_II;
+  b.crushing_fracture_energy_J_per_m2 = crushing;
+  return b;
+}
 
 struct SpecimenSpec {
   double disc_diameter_um = 7.0;
@@ -36,9 +48,11 @@ struct BondsSpec {
   std::string law = "beam";
   double damping_ratio = 0.1;  // dashpot on the bond's relative velocity, ratio of critical
   // Defaults for UD T300/epoxy, as in share/scenes/default.toml (to be calibrated).
-  BondTypeSpec fibre{230, 1, 3100, 1500, 2450};  // along a fibre row (X_C 1,470 MPa / V_f 0.6)
-  BondTypeSpec matrix{4.0, 1, 90, 80, 250, 0, "hashin-matrix"};     // matrix-matrix
-  BondTypeSpec interface{6.0, 1, 60, 70, 200, 0, "hashin-matrix"};  // fibre-matrix, across two fibre rows
+  // Along a fibre row (X_C 1,470 MPa / V_f 0.6): brittle in tension, crushing by kinking.
+  BondTypeSpec fibre = withToughness({230, 1, 3100, 1500, 2450}, 0, 0, 800);
+  // Matrix-matrix; fibre-matrix and across two fibre rows: G_Ic and G_IIc along the fibres.
+  BondTypeSpec matrix = withToughness({4.0, 1, 90, 80, 250, "hashin-matrix"}, 250, 800, 0);
+  BondTypeSpec interface = withToughness({6.0, 1, 60, 70, 200, "hashin-matrix"}, 250, 800, 0);
 };
 
 struct ContactsSpec {

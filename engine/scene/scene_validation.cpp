@@ -64,10 +64,11 @@ std::optional<Violation> rakeFaceCoversDepthOfCut(const SceneSpec& s) {
 }
 
 // The overlap check skips intact bonds (their own stiffness keeps the discs apart), so each bond
-// type must rupture in compression before its discs overlap beyond numerics.max_overlap_fraction.
-// In pure compression a bond crushes at the strain strength / modulus (bond_softening.h), when
-// its discs overlap by twice that in radii (the rest length is one diameter). A softer bond let
-// discs pass through one another unchecked.
+// type must crush before its discs overlap beyond numerics.max_overlap_fraction. In pure
+// compression a bond reaches its strength at the strain strength / modulus, when its discs
+// overlap by twice that in radii (the rest length is one diameter); softening, it crushes at an
+// overlap of 2 G_crush / sigma_C (bond_softening.h), if that is larger. A bond crushing deeper
+// let discs pass through one another unchecked.
 std::string threeDigits(double x) {
   std::ostringstream s;
   s.precision(3);
@@ -75,37 +76,29 @@ std::string threeDigits(double x) {
   return s.str();
 }
 
-std::optional<Violation> bondsRuptureBeforeDeepOverlap(const SceneSpec& s) {
+std::optional<Violation> bondsCrushBeforeDeepOverlap(const SceneSpec& s) {
   const std::pair<const char*, const BondTypeSpec*> types[] = {
       {"fibre", &s.bonds.fibre}, {"matrix", &s.bonds.matrix}, {"interface", &s.bonds.interface}};
+  const double radius = 0.5 * s.specimen.disc_diameter_um * 1e-6;
   for (const auto& [name, type] : types) {
-    const double modulus = type->youngs_modulus_GPa * 1e9;
-    const double strain = type->compressive_strength_MPa * 1e6 / modulus;
-    const double overlap_radii = 2 * strain;
+    const double strength = type->compressive_strength_MPa * 1e6;
+    const double strain = strength / (type->youngs_modulus_GPa * 1e9);
+    const double softened_radii = 2 * type->crushing_fracture_energy_J_per_m2 / strength / radius;
+    const double overlap_radii = std::max(2 * strain, softened_radii);
     if (overlap_radii <= s.numerics.max_overlap_fraction) continue;
     const std::string prefix = std::string("bonds.") + name + ".";
-    std::vector<std::string> keys = {prefix + "compressive_strength_MPa", prefix + "youngs_modulus_GPa"};
-    const std::string why = std::string("a ") + name + " bond ruptures in compression only at a strain of " +
-                            threeDigits(strain);
-    keys.push_back("numerics.max_overlap_fraction");
-    return Violation{keys, why + ", when its discs overlap by " + threeDigits(overlap_radii) +
-                               " radii, beyond the overlap bound: raise the modulus or lower the "
-                               "compressive strength"};
-  }
-  return std::nullopt;
-}
-
-// The stress-based rules are brittle: a softening law would need a crack-band energy defined on
-// the disc stress, which they do not have (docs/calibration.md), so G_c must stay 0 with them.
-std::optional<Violation> stressRulesAreBrittle(const SceneSpec& s) {
-  const std::pair<const char*, const BondTypeSpec*> types[] = {
-      {"fibre", &s.bonds.fibre}, {"matrix", &s.bonds.matrix}, {"interface", &s.bonds.interface}};
-  for (const auto& [name, type] : types) {
-    if (type->failure_rule == "bond-stress" || type->fracture_energy_J_per_m2 == 0) continue;
-    const std::string prefix = std::string("bonds.") + name + ".";
-    return Violation{{prefix + "failure_rule", prefix + "fracture_energy_J_per_m2"},
-                     "the \"" + type->failure_rule + "\" rule is brittle: set the fracture energy to 0, "
-                     "or use \"bond-stress\" to soften"};
+    if (softened_radii > 2 * strain)
+      return Violation{{prefix + "crushing_fracture_energy_J_per_m2", prefix + "compressive_strength_MPa",
+                        "specimen.disc_diameter_um", "numerics.max_overlap_fraction"},
+                       std::string("a ") + name + " bond crushed by softening ruptures at an overlap of " +
+                           threeDigits(overlap_radii) + " radii (2 G_crush / sigma_C), beyond the overlap "
+                           "bound: the crushing fracture energy must be at most " +
+                           threeDigits(0.5 * s.numerics.max_overlap_fraction * radius * strength) + " J/m^2"};
+    return Violation{{prefix + "compressive_strength_MPa", prefix + "youngs_modulus_GPa",
+                      "numerics.max_overlap_fraction"},
+                     std::string("a ") + name + " bond reaches its compressive strength only at a strain of " +
+                         threeDigits(strain) + ", when its discs overlap by " + threeDigits(overlap_radii) +
+                         " radii, beyond the overlap bound: raise the modulus or lower the compressive strength"};
   }
   return std::nullopt;
 }
@@ -123,7 +116,7 @@ const std::vector<ConsistencyRule>& consistencyRules() {
   static const std::vector<ConsistencyRule> rules = {
       wedgeMustNotVanish,         cutDeeperThanOneDisc,    edgeRadiusWithinDepthOfCut,
       forceSamplesAtLeastAsOftenAsFrames, clampBandAtLeastOneDisc, rakeFaceCoversDepthOfCut,
-      bondsRuptureBeforeDeepOverlap, stressRulesAreBrittle,
+      bondsCrushBeforeDeepOverlap,
       wakeDistanceSpansDiscs,
   };
   return rules;

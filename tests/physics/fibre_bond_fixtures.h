@@ -20,8 +20,13 @@ inline SimulationParams fewDiscParams(const World& w, double d) {
 }
 
 // A bond of square section d x d between discs of diameter d, SI.
+// Fracture energies, J/m^2: mode I, mode II (0: brittle) and crushing.
+struct BondToughness {
+  double mode_I = 0, mode_II = 0, crushing = 0;
+};
+
 inline BeamSection squareSection(double modulus, double d, double tensile, double shear,
-                                 double compressive, double fracture_energy = 0) {
+                                 double compressive, BondToughness toughness = {}) {
   BeamSection s;
   s.youngs_modulus = modulus;
   s.width = d;
@@ -29,12 +34,15 @@ inline BeamSection squareSection(double modulus, double d, double tensile, doubl
   s.tensile_strength = tensile;
   s.shear_strength = shear;
   s.compressive_strength = compressive;
-  s.fracture_energy = fracture_energy;
+  s.fracture_energy_mode_I = toughness.mode_I;
+  s.fracture_energy_mode_II = toughness.mode_II;
+  s.crushing_fracture_energy = toughness.crushing;
   return s;
 }
 
+// With G_I = G_II = fracture_energy (any mix the same) unless told otherwise.
 inline BeamSection fibreSection(double fracture_energy = 0) {
-  return squareSection(230e9, kFibreDisc, 3.1e9, 1.5e9, 2.45e9, fracture_energy);
+  return squareSection(230e9, kFibreDisc, 3.1e9, 1.5e9, 2.45e9, {fracture_energy, fracture_energy, 0});
 }
 
 struct PrescribedPair {

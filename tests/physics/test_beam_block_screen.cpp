@@ -90,6 +90,7 @@ TEST(BeamBlockScreen, IndexAndQuietAreTheScalarRules) {
       b.type[m] = static_cast<double>(rng() % 3);
       b.max_normal[m] = pick(3.1e9);
       b.min_normal[m] = pick(3e9);
+      b.axial_stress[m] = pick(3e9);
       b.shear[m] = std::abs(pick(1.5e9));
       b.disc_transverse[m] = pick(60e6);
       b.disc_shear[m] = pick(90e6);
@@ -101,8 +102,8 @@ TEST(BeamBlockScreen, IndexAndQuietAreTheScalarRules) {
     for (int m = 0; m < n; ++m) {
       const int t = static_cast<int>(b.type[m]);
       const FailureIndex f =
-          types.hashin[t] ? hashinFailureIndex({b.disc_transverse[m], b.disc_shear[m]}, b.min_normal[m], types.r[t])
-                          : failureIndex(b.max_normal[m], b.min_normal[m], b.shear[m], types.r[t]);
+          types.hashin[t] ? hashinFailureIndex({b.disc_transverse[m], b.disc_shear[m]}, b.axial_stress[m], types.r[t])
+                          : failureIndex(b.max_normal[m], b.axial_stress[m], b.shear[m], types.r[t]);
       ASSERT_TRUE(sameValue(b.index[m], f.value)) << b.index[m] << " against " << f.value << ", type " << t;
       const bool expected = b.general[m] == 0 && b.peak[m] <= 1 && f.value < 1 && f.compression < 1;
       ASSERT_EQ(b.quiet[m] != 0, expected) << "bond " << m << " of type " << t;

@@ -80,7 +80,7 @@ TEST(BeamBondFastPath, BlockIsTheGeneralFormAtZeroDamage) {
         continue;
       }
       ++compared;
-      const BeamBondResult g = evaluateBeamBond(in[m], s, tau, 0);
+      const BeamBondResult g = evaluateBeamBond(in[m], s, tau);
       ASSERT_TRUE(sameBits(block.fx[m], g.force_on_j.x()) && sameBits(block.fy[m], g.force_on_j.y()));
       ASSERT_TRUE(sameBits(block.torque_i[m], g.torque_i) && sameBits(block.torque_j[m], g.torque_j));
       ASSERT_TRUE(sameBits(block.max_normal[m], g.max_normal_stress));

@@ -48,6 +48,14 @@ TEST(CalibratedPreset, InPlaneShearGivesG12AndS12) {
   EXPECT_GT(c.broken_by_type[2], 0);
 }
 
+TEST(CalibratedPreset, LongitudinalCompressionGivesXC) {
+  const StressStrainCurve c = runVirtualTest(calibratedScene(), VirtualTestKind::LongitudinalCompression);
+  const MaterialTargets t;
+  expectOnTarget(c.strength_MPa, t.XC_MPa, "X_C MPa");
+  expectOnTarget(c.modulus_GPa, t.E1_GPa, "E1 in compression GPa");
+  EXPECT_TRUE(c.failed);  // the fibres crush: a load drop
+}
+
 // A small, fast specimen: the fit's convergence does not depend on the specimen's size.
 VirtualTestOptions smallSpecimen() {
   VirtualTestOptions o;
@@ -69,6 +77,7 @@ TEST(Calibration, ConvergesFromAStartFarFromTheAnswer) {
   start.bonds.interface.youngs_modulus_GPa *= 3;
   start.bonds.interface.beam_width_ratio /= 3;
   start.bonds.fibre.tensile_strength_MPa *= 3;
+  start.bonds.fibre.compressive_strength_MPa /= 3;
   start.bonds.interface.transverse_strength_MPa *= 3;
   start.bonds.interface.in_plane_shear_strength_MPa /= 3;
   const MaterialTargets targets;
@@ -79,7 +88,8 @@ TEST(Calibration, ConvergesFromAStartFarFromTheAnswer) {
                                                   history += "\n" + std::to_string(s.iteration) + ": E1 " +
                                                              std::to_string(m.E1_GPa) + " E2 " + std::to_string(m.E2_GPa) +
                                                              " G12 " + std::to_string(m.G12_GPa) + " XT " +
-                                                             std::to_string(m.XT_MPa) + " YT " + std::to_string(m.YT_MPa) + " S12 " + std::to_string(m.S12_MPa);
+                                                             std::to_string(m.XT_MPa) + " YT " + std::to_string(m.YT_MPa) + " S12 " + std::to_string(m.S12_MPa) +
+                                                             " XC " + std::to_string(m.XC_MPa);
                                                 });
   EXPECT_TRUE(r.converged) << "worst error " << r.measures.worstError(targets) << history;
   EXPECT_EQ(r.measures.worstError(targets), 0);

@@ -33,13 +33,15 @@ World compressedPair(double strain) {
   return w;
 }
 
-TEST(CrackContact, AsStiffAsTheBondUpToItsCompressiveFailure) {
+TEST(CrackContact, AsStiffAsTheBondUpToAQuarterRadiusOfOverlap) {
   const World w = compressedPair(0);
   const ContactParams& c = w.crack_contact[static_cast<int>(BondType::Matrix)];
-  const double k_bond = 4e9 * kD * kD / kD, knee = 250e6 / 4e9 * kD;
+  // The matrix bond reaches its strength at 250 MPa / 4 GPa = 0.0625 of the diameter, less than
+  // the quarter radius (0.125 diameters): the faces compact at the bond's stiffness to there.
+  const double k_bond = 4e9 * kD * kD / kD, knee = 0.125 * kD;
   EXPECT_DOUBLE_EQ(normalSpringForce(0.5 * knee, c), k_bond * 0.5 * knee);
   EXPECT_DOUBLE_EQ(normalSpringEnergy(knee, c), 0.5 * k_bond * knee * knee);
-  // Beyond it, as stiff as an ordinary contact (crack faces interpenetrate no more).
+  // Beyond it, as stiff as an ordinary contact (compacted faces interpenetrate no more).
   const double step = 1e-3 * knee;
   EXPECT_NEAR((normalSpringForce(knee + step, c) - normalSpringForce(knee, c)) / step, 100e9 * kD,
               1e-6 * 100e9 * kD);

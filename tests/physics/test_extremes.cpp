@@ -125,9 +125,12 @@ TEST_P(Extremes, SoundOrExplained) {
   const RunOutcome out = runExtreme(e, scene);
   if (e.outcome == Outcome::Stopped) {
     ASSERT_EQ(out.summary.status, RunStatus::Failed) << "expected a stop: " << out.summary.message;
-    EXPECT_NE(out.summary.message.find("for ejection by brittle failure: numerical"), std::string::npos)
-        << out.summary.message;
-    EXPECT_GT(out.summary.fastest_outflow_m_per_s, out.summary.outflow_speed_bound_m_per_s);
+    const bool ejected = out.summary.message.find("for ejection by brittle failure: numerical") != std::string::npos;
+    const bool overlap = out.summary.message.find("exceeds numerics.max_overlap_fraction") != std::string::npos;
+    EXPECT_TRUE(ejected || overlap) << out.summary.message;
+    if (ejected) {
+      EXPECT_GT(out.summary.fastest_outflow_m_per_s, out.summary.outflow_speed_bound_m_per_s);
+    }
     io::RunReader run(out.h5_path);  // and the file it leaves reads back
     EXPECT_GE(run.frameCount(), 1);
     return;
@@ -138,10 +141,12 @@ TEST_P(Extremes, SoundOrExplained) {
 INSTANTIATE_TEST_SUITE_P(
     Edges, Extremes,
     ::testing::Values(
-        // Discs squeezed under the tool's edge leave faster than the ejection bound: stopped as
-        // numerical (docs/accuracy.md).
-        Extreme{"edge_radius_4d", {"tool.edge_radius_um=56", "cut.depth_of_cut_mm=0.06"}, Outcome::Stopped},
-        Extreme{"depth_one_disc", {"cut.depth_of_cut_mm=0.014", "tool.edge_radius_um=5"}, Outcome::Stopped},
+        // An edge as large as the depth of cut, and a cut one disc deep: discs squeezed under the
+        // edge, within the ejection bound since the sections crush on their axial compression
+        // only and crack faces are no stiffer than their bonds (they were thrown out faster
+        // before).
+        Extreme{"edge_radius_4d", {"tool.edge_radius_um=56", "cut.depth_of_cut_mm=0.06"}},
+        Extreme{"depth_one_disc", {"cut.depth_of_cut_mm=0.014", "tool.edge_radius_um=5"}},
         // Eject discs by brittle failure (fibre recoil), within the bound (docs/accuracy.md).
         Extreme{"rake_minus30", {"tool.rake_angle_deg=-30"}},
         Extreme{"rake_plus45", {"tool.rake_angle_deg=45"}},
@@ -172,7 +177,7 @@ INSTANTIATE_TEST_SUITE_P(
         // Refused: ratio 1000 with the default strengths fails in compression only at 109 % strain.
         Extreme{"stiffness_ratio_1000_same_strengths",
                 {"bonds.interface.youngs_modulus_GPa=0.23", "bonds.matrix.youngs_modulus_GPa=0.23"},
-                Outcome::Refused, "bond ruptures in compression only at a strain of"}),
+                Outcome::Refused, "bond reaches its compressive strength only at a strain of"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Extremes, TimeStepAboveTheStabilityLimitIsDetected) {

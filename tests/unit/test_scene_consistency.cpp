@@ -114,21 +114,35 @@ TEST(SceneConsistency, BondFailingInCompressionAtTheOverlapBoundIsFine) {
   EXPECT_NO_THROW(loadScene(fromSets({"bonds.matrix.youngs_modulus_GPa=1", "bonds.matrix.compressive_strength_MPa=250"})));
 }
 
-TEST(SceneConsistency, SofteningDoesNotDelayTheCompressiveRupture) {
-  // Crushing ruptures at the compressive strength whatever G_c (bond_softening.h): a matrix
-  // G_c of 680 J/m^2 (kappa_f = 96 at 7 um) is accepted.
-  EXPECT_NO_THROW(loadScene(fromSets({"bonds.matrix.failure_rule=bond-stress", "bonds.matrix.fracture_energy_J_per_m2=680",
-                                      "bonds.interface.failure_rule=bond-stress",
-                                      "bonds.interface.fracture_energy_J_per_m2=250"})));
+TEST(SceneConsistency, EveryRuleSoftensInMixedMode) {
+  EXPECT_NO_THROW(loadScene(fromSets({"bonds.matrix.failure_rule=hashin-matrix",
+                                      "bonds.matrix.fracture_energy_mode_I_J_per_m2=250",
+                                      "bonds.matrix.fracture_energy_mode_II_J_per_m2=800",
+                                      "bonds.matrix.mixed_mode_exponent=2.3",
+                                      "bonds.fibre.failure_rule=bond-stress",
+                                      "bonds.fibre.crushing_fracture_energy_J_per_m2=300"})));
 }
 
-TEST(SceneConsistency, StressRuleRefusesAFractureEnergy) {
-  // hashin-matrix is brittle (engine/laws/hashin_failure.h): no softening law is defined on it.
-  const std::string message = loadError(fromSets({"bonds.interface.failure_rule=hashin-matrix",
-                                                  "bonds.interface.fracture_energy_J_per_m2=250"}));
-  EXPECT_CONTAINS(message, "bonds.interface.failure_rule = \"hashin-matrix\"");
-  EXPECT_CONTAINS(message, "bonds.interface.fracture_energy_J_per_m2 = 250");
-  EXPECT_CONTAINS(message, "brittle");
+TEST(SceneConsistency, CrushingEnergyTooLargeForTheOverlapBound) {
+  // 2 G / sigma_C = 2 * 1000 / 250e6 = 8 um of overlap at 7 um discs: 2.29 radii, beyond 0.5.
+  const std::string message = loadError(fromSets({"bonds.matrix.crushing_fracture_energy_J_per_m2=1000"}));
+  EXPECT_CONTAINS(message, "bonds.matrix.crushing_fracture_energy_J_per_m2 = 1000");
+  EXPECT_CONTAINS(message, "bonds.matrix.compressive_strength_MPa = 250");
+  EXPECT_CONTAINS(message, "2.29 radii");
+  EXPECT_CONTAINS(message, "at most 219 J/m^2");  // 0.5 * 0.5 * 3.5e-6 * 250e6
+}
+
+TEST(SceneConsistency, NegativeFractureEnergyNamesItsRange) {
+  const std::string message = loadError(fromSets({"bonds.interface.fracture_energy_mode_II_J_per_m2=-5"}));
+  EXPECT_CONTAINS(message, "bonds.interface.fracture_energy_mode_II_J_per_m2");
+  EXPECT_CONTAINS(message, "-5");
+  EXPECT_CONTAINS(message, "[0, 1e+06]");
+}
+
+TEST(SceneConsistency, MixedModeExponentOutOfRange) {
+  const std::string message = loadError(fromSets({"bonds.matrix.mixed_mode_exponent=0"}));
+  EXPECT_CONTAINS(message, "bonds.matrix.mixed_mode_exponent");
+  EXPECT_CONTAINS(message, "[0.5, 5]");
 }
 
 TEST(SceneConsistency, UnknownFailureRuleListsTheRules) {
