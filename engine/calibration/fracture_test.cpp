@@ -30,6 +30,7 @@ struct FractureSpecimen {
   double speed = 0;                      // of the moving discs, m/s
   double displacement_factor = 1;        // displacement = factor * speed * t
   double crossings_per_length = 1;       // bonds across the mid-plane per length, 1/m
+  std::vector<std::uint8_t> crosses;     // by bond: across the mid-plane at the start
 };
 
 // The y between the two rows of disc centres nearest half the height.
@@ -65,8 +66,10 @@ FractureSpecimen buildFractureSpecimen(const SceneSpec& scene, FractureTestKind 
   // The pre-crack: the bonds across the mid-plane behind its tip are broken from the start
   // (not failures: their faces touch as crack faces).
   long crossings = 0;
+  s.crosses.assign(w.bonds.size(), 0);
   for (std::size_t k = 0; k < w.bonds.size(); ++k) {
     if (!crossesPlane(w, k, s.mid_plane)) continue;
+    s.crosses[k] = 1;
     ++crossings;
     if (bondMidX(w, k) < s.precrack_tip) w.bonds.broken[k] = BondArrays::kBroken;
   }
@@ -102,11 +105,12 @@ FractureSpecimen buildFractureSpecimen(const SceneSpec& scene, FractureTestKind 
 
 // The crack's tip: the pre-crack's advanced by the bonds across the mid-plane that failed, at
 // the lattice's count of such bonds per length (a damage zone ahead of the tip with scattered
-// failures counts for what it broke, not for its furthest failure).
+// failures counts for what it broke, not for its furthest failure). Across the plane as built:
+// the arms' motion moves the bonds' ends.
 double crackTip(const World& w, const FractureSpecimen& s) {
   const BondArrays& b = w.bonds;
   long failed = 0;
-  for (std::size_t e = 0; e < b.failed_bond.size(); ++e) failed += crossesPlane(w, b.failed_bond[e], s.mid_plane);
+  for (std::size_t e = 0; e < b.failed_bond.size(); ++e) failed += s.crosses[b.failed_bond[e]];
   return s.precrack_tip + failed / s.crossings_per_length;
 }
 

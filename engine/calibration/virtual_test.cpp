@@ -151,9 +151,24 @@ StressStrainCurve runVirtualTest(const SceneSpec& scene, VirtualTestKind kind,
   double peak = -1e300;
   std::size_t peak_index = 0;
   long k = 0;
+  // In shear the moving grip is free across the specimen (no normal stress, as in a shear test
+  // whose specimen may thicken): it moves as a rigid body under the specimen's normal force on
+  // it, lightly damped, and the frame follows it in proportion. Held, it kept the disc rows
+  // from riding over one another once they slid, and the shear load climbed without end.
+  double grip_mass = 0, grip_vy = 0;
+  for (auto i : s.moving_grip) grip_mass += w.particles.mass[i];
+  const double dt = params.time_step;
+  const auto letGripDilate = [&] {
+    double normal = 0;
+    for (auto i : s.moving_grip) normal += w.particles.fy[i];
+    grip_vy = (grip_vy + normal / grip_mass * dt) * (1 - params.global_damping * dt);
+    for (auto i : s.moving_grip) w.particles.vy[i] = grip_vy;
+    for (auto i : s.frame) w.particles.vy[i] = grip_vy * std::clamp((w.particles.y[i] - origin) / s.gauge, 0.0, 1.0);
+  };
   // After each step (on one thread of the team): false stops the test.
   sim.advance(steps, [&] {
     ++k;
+    if (shear && o.shear_grip_free_across) letGripDilate();
     for (const auto& event : sim.lastBroken()) ++c.broken_by_type[w.bonds.type[event.bond]];
     broken += static_cast<long>(sim.lastBroken().size());
     if (k % every != 0 && k != steps) return true;

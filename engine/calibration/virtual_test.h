@@ -34,6 +34,8 @@ struct VirtualTestOptions {
   // A fall of the stress below (1 - drop_fraction) of the peak so far is the first failure of
   // the load path: the strength is that peak, and the test ends there.
   double drop_fraction = 0.1;
+  // In-plane shear: the moving grip free across the specimen (zero normal stress), or held.
+  bool shear_grip_free_across = true;
   // Mass-proportional damping as a ratio of critical damping of the specimen's lowest mode, 1.
   double lowest_mode_damping_ratio = 0.025;
 };
