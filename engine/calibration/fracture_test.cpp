@@ -164,7 +164,7 @@ FractureCurve runFractureTest(const SceneSpec& scene, FractureTestKind kind, con
   const double dt = params.time_step;
   // Samples every 0.05 um of displacement.
   const long every = std::max(1L, static_cast<long>(0.05e-6 / (s.displacement_factor * s.speed * dt)));
-  double power_before = 0;
+  double power_before = 0, peak_displacement = 0;
   long k = 0;
   sim.advance(o.max_steps, [&] {
     ++k;
@@ -182,10 +182,16 @@ FractureCurve runFractureTest(const SceneSpec& scene, FractureTestKind kind, con
     c.load_N_per_mm.push_back(load * per_mm);
     c.crack_advance_um.push_back((tip - s.precrack_tip) * 1e6);
     c.fracture_energy_J_per_m2.push_back(tip > s.precrack_tip ? taken / ((tip - s.precrack_tip) * thickness) : 0.0);
-    c.peak_load_N_per_mm = std::max(c.peak_load_N_per_mm, c.load_N_per_mm.back());
+    if (c.load_N_per_mm.back() > c.peak_load_N_per_mm) {
+      c.peak_load_N_per_mm = c.load_N_per_mm.back();
+      peak_displacement = c.displacement_um.back();
+    }
     c.steps = k;
-    // The energy taken against the area, for the slope.
-    return tip < s.crack_end;
+    // Ends when the crack has run, or when, past twice the displacement of the peak load, the
+    // specimen no longer carries a twentieth of it (an arm broken off at its grip).
+    const bool unloaded = c.displacement_um.back() > 2 * peak_displacement &&
+                          c.load_N_per_mm.back() < 0.05 * c.peak_load_N_per_mm;
+    return tip < s.crack_end && !unloaded;
   });
   // G: the slope of the energy taken against the crack area over the second half of the run
   // (past the initiation, where the process zone has formed).

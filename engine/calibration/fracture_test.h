@@ -29,7 +29,8 @@ struct FractureTestOptions {
   double speed_over_wave_speed = 2e-4;
   double lowest_mode_damping_ratio = 0.025;  // mass-proportional, as in the strength tests
   // The test ends when the crack has run this share of the ligament ahead of the pre-crack
-  // (DCB) or reached the load point (ENF), or at the most steps.
+  // (DCB) or reached the load point (ENF), when the load falls below a twentieth of its peak, or
+  // at the most steps.
   double crack_run_share = 0.6;
   long max_steps = 4000000;
 };

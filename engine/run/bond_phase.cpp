@@ -244,22 +244,10 @@ void Simulation::bondLoop(int t, int threads) {
         opening = growDamage(f.value, e.damageable_energy,
                              mixedModeToughness(section, f.mode_II_share) * c.area, before.opening);
       }
-      // A sheared crack carries no compression along a bond inclined across it (an opened one
-      // closes and does): sliding damage softens the compressive stiffness too, by its mode-II
-      // share, the stored compression it takes released. The section then crushes on the
-      // compression it still carries.
-      const double sliding = f.mode_II_share * opening.damage;
-      const double crush_index = sliding > 0 ? f.compression * (1 - sliding) : f.compression;
-      if (crush_index > 1) {
+      if (f.compression > 1) {
         const BeamBondResult& e = energies();
-        crushing = growDamage(crush_index, e.crushable_energy, section.crushing_fracture_energy * c.area,
+        crushing = growDamage(f.compression, e.crushable_energy, section.crushing_fracture_energy * c.area,
                               before.crushing);
-      }
-      if (sliding > crushing.damage && !crushing.ruptured) {
-        const BeamBondResult& e = energies();
-        crushing.released += (sliding - crushing.damage) * e.crushable_energy;
-        crushing.damage = sliding;
-        crushing.ruptured = crushing.damage >= 1;
       }
       if (opening.softening + opening.released + crushing.softening + crushing.released > 0)
         softened.push_back({(1 - f.mode_II_share) * opening.softening, f.mode_II_share * opening.softening,

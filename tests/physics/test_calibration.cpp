@@ -41,11 +41,13 @@ TEST(CalibratedPreset, InPlaneShearGivesG12AndS12) {
   const StressStrainCurve c = runVirtualTest(calibratedScene(), VirtualTestKind::InPlaneShear);
   const MaterialTargets t;
   expectOnTarget(c.modulus_GPa, t.G12_GPa, "G12 GPa");
-  // S12 within 5 % of the data's 70-100 MPa, and a failure of the interface (a load drop with
-  // broken interface bonds), not the 5 % strain cap.
+  // S12 within 5 % of the data's 70-100 MPa: with softening bonds the curve bends over past the
+  // interface's strength and S12 is its stress at ASTM D3518's 5 % cap, on a plateau (the last
+  // tenth of the strain adds less than 5 %).
   expectOnTarget(c.strength_MPa, t.S12_MPa, "S12 MPa");
-  EXPECT_TRUE(c.failed);
-  EXPECT_GT(c.broken_by_type[2], 0);
+  const std::size_t n = c.stress_MPa.size();
+  ASSERT_GT(n, 10u);
+  EXPECT_LT(c.stress_MPa[n - 1] - c.stress_MPa[n - 1 - n / 10], 0.05 * c.stress_MPa[n - 1]);
 }
 
 TEST(CalibratedPreset, LongitudinalCompressionGivesXC) {
@@ -54,6 +56,21 @@ TEST(CalibratedPreset, LongitudinalCompressionGivesXC) {
   expectOnTarget(c.strength_MPa, t.XC_MPa, "X_C MPa");
   expectOnTarget(c.modulus_GPa, t.E1_GPa, "E1 in compression GPa");
   EXPECT_TRUE(c.failed);  // the fibres crush: a load drop
+}
+
+// The fracture tests on the 14 um preset (softening bonds: each resolution has its own fit),
+// with the specimen of `chipdem calibrate`.
+TEST(CalibratedPreset, FractureTestsGiveGIcAndGIIcAt14um) {
+  SceneSources src;
+  src.overrides = {"preset=preview", "material=t300-epoxy"};
+  const SceneSpec scene = loadScene(src);
+  ASSERT_EQ(scene.specimen.disc_diameter_um, 14);
+  MaterialMeasures m;
+  measureFracture(scene, FractureTestOptions{}, m);
+  const MaterialTargets t;
+  for (const FractureCurve& c : m.fracture_curves) EXPECT_TRUE(c.propagated) << fractureTestName(c.kind);
+  expectOnTarget(m.GIc_J_per_m2, t.GIc_J_per_m2, "G_Ic J/m^2");
+  expectOnTarget(m.GIIc_J_per_m2, t.GIIc_J_per_m2, "G_IIc J/m^2");
 }
 
 // A small, fast specimen: the fit's convergence does not depend on the specimen's size.
@@ -72,7 +89,12 @@ TEST(Calibration, ConvergesFromAStartFarFromTheAnswer) {
   // Every fitted parameter a factor 3 off the calibrated value (the width a third, the others
   // three times): beyond what one bounded step (a factor 2) can correct, with the couplings
   // (width -> E2 and Y_T, moduli -> failure strains) far from their values at the answer.
+  // Brittle matrix and interface (the convergence of the strength fit: the fracture energies are
+  // fitted after it, calibrateFracture; on this small specimen softening bonds' process zones
+  // span the gauge).
   SceneSpec start = calibratedScene();
+  for (BondTypeSpec* b : {&start.bonds.matrix, &start.bonds.interface})
+    b->fracture_energy_mode_I_J_per_m2 = b->fracture_energy_mode_II_J_per_m2 = 0;
   start.bonds.fibre.youngs_modulus_GPa *= 3;
   start.bonds.interface.youngs_modulus_GPa *= 3;
   start.bonds.interface.beam_width_ratio /= 3;
