@@ -184,12 +184,12 @@ TEST_F(Compare, BadInputExitsTwoWithAMessage) {
   EXPECT_EQ(chipdem("compare " + caseRun("theta045") + " " + denser + out, output), 2);
   EXPECT_NE(output.find("frame times do not match"), std::string::npos) << output;
 
-  // As many frames, at other times (1.01 us apart instead of 1 us, the last one at the end of the
-  // cut at 6.00002 us: 7 frames each; the count depends on the cut's duration, which the time
+  // As many frames, at other times (0.99 us apart instead of 1 us, the last one at the end of the
+  // cut just past 6 us: 8 frames each; the count depends on the cut's duration, which the time
   // step and so the material preset set).
   const std::string shifted = (kRoot / "shifted").string();
   ASSERT_EQ(chipdem("run " + (kRoot / "ref" / "cases" / "theta045" / "scene.toml").string() + " --out " + shifted +
-                        " --set output.frame_interval_us=1.01 --quiet",
+                        " --set output.frame_interval_us=0.99 --quiet",
                     output),
             0)
       << output;
