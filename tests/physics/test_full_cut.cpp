@@ -2,6 +2,7 @@
 // a chip, pushes back on the tool, keeps its energy balance, and repeats bit for bit.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <numeric>
 
@@ -55,6 +56,29 @@ TEST_P(FullCut, RunsFormsAChipAndResistsTheTool) {
   const auto summary = reader.readSummary();
   ASSERT_TRUE(summary.has_value());
   EXPECT_EQ(summary->mean_F_c_N_per_mm, s.mean_F_c_N_per_mm);
+  // The failure census: one row per failure and outflow cut, the failures as the summary counts
+  // them, each at a finite place from the tool with its damage in [0, 1); the fracture account's
+  // parts add up to its total.
+  const auto census = reader.readFailures();
+  ASSERT_TRUE(census.has_value());
+  long failures = 0, crushed = 0;
+  for (std::size_t e = 0; e < census->size(); ++e) {
+    if (census->mode[e] == 4) continue;
+    ++failures;
+    crushed += census->mode[e] == 3;
+    EXPECT_TRUE(std::isfinite(census->tool_distance_um[e])) << e;
+    EXPECT_GE(census->damage[e], 0) << e;
+    EXPECT_LT(census->damage[e], 1) << e;
+  }
+  EXPECT_EQ(failures, s.bonds_broken);
+  EXPECT_EQ(crushed, s.bonds_broken_compressive);
+  EXPECT_GE(s.bonds_broken_near_tool_share, 0);
+  EXPECT_LE(s.bonds_broken_near_tool_share, 1);
+  const double parts = s.fracture_mode_I_J_per_mm + s.fracture_mode_II_J_per_mm + s.fracture_crushing_J_per_mm +
+                       s.fracture_released_J_per_mm;
+  const auto energy = reader.readEnergy();
+  ASSERT_TRUE(energy.has_value());
+  EXPECT_NEAR(parts, energy->fracture_dissipated_J_per_mm.back(), 1e-9 * std::abs(parts) + 1e-15);
 }
 INSTANTIATE_TEST_SUITE_P(Orientations, FullCut, ::testing::Values(0.0, 45.0, 90.0, 135.0));
 
