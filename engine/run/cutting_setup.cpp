@@ -107,6 +107,7 @@ CuttingSetup buildCuttingSetup(const SceneSpec& scene) {
   lattice.height = g.workpiece_height;
   lattice.floor_behind = scene.specimen.margin_behind_mm * 1e-3;
   lattice.floor_height = g.machined_surface_y;
+  lattice.entry_ramp = scene.specimen.entry_ramp_mm * 1e-3;
   lattice.clamp_band = scene.specimen.clamp_band_um * 1e-6;
   lattice.fibre_density = scene.specimen.fibre_density_kg_per_m3 * mass_scale;
   lattice.matrix_density = scene.specimen.matrix_density_kg_per_m3 * mass_scale;

@@ -131,6 +131,9 @@ std::vector<KeyDescriptor> buildSchema() {
                         "machined floor (below the cut) kept behind the tool's start, mm"));
   k.push_back(numberKey(CHIPDEM_SCENE_FIELD(specimen.clamp_band_um), positive(),
                         "width of the clamped band at the bottom and at the far end, um"));
+  k.push_back(numberKey(CHIPDEM_SCENE_FIELD(specimen.entry_ramp_mm), nonNegative(),
+                        "length over which the free surface rises from the cut plane to the full depth "
+                        "of cut at the workpiece's front face, mm (0: a vertical front face)"));
 
   k.push_back(nameKey(CHIPDEM_SCENE_FIELD(bonds.law), bondLawNames, "cohesive bond law between bonded discs"));
   k.push_back(numberKey(CHIPDEM_SCENE_FIELD(bonds.damping_ratio), between(incl(0), incl(1)),

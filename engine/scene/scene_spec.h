@@ -42,6 +42,7 @@ struct SpecimenSpec {
   double margin_ahead_mm = 0.10;        // material kept ahead of the tool's final position
   double margin_behind_mm = 0.05;       // machined floor behind the tool's start (supports it)
   double clamp_band_um = 15;            // clamped band at the bottom and at the far end
+  double entry_ramp_mm = 0;             // the free surface's rise from the cut plane at the front face (0: none)
 };
 
 struct BondsSpec {

@@ -1,5 +1,6 @@
 #include "engine/specimen/lattice_builder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -53,7 +54,8 @@ void buildLattice(const LatticeSpec& s, World& world) {
   // Keep discs whose centre lies at least a radius inside the rectangle's bottom/right/left
   // and below the free surface, so the faces are flat to within the lattice roughness.
   auto inside = [&](const Vec2& c) {
-    const double top = c.x() < r - eps ? s.floor_height : s.height;
+    const double rise = s.entry_ramp > 0 ? std::clamp(c.x() / s.entry_ramp, 0.0, 1.0) : 1.0;
+    const double top = c.x() < r - eps ? s.floor_height : s.floor_height + rise * (s.height - s.floor_height);
     return c.x() >= x0 + r - eps && c.x() <= s.width - r + eps && c.y() >= r - eps &&
            c.y() <= top - r + eps;
   };

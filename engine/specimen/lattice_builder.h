@@ -13,6 +13,9 @@ struct LatticeSpec {
   double width = 0, height = 0;      // workpiece [0, width] x [0, height], m
   double floor_behind = 0;           // m: floor [-floor_behind, 0] x [0, floor_height] as well
   double floor_height = 0;           // m: the machined surface
+  // m: the free surface rises from the machined surface at x = 0 to the full height at x =
+  // entry_ramp (0: a vertical front face), so that the tool enters the depth of cut gradually.
+  double entry_ramp = 0;
   double clamp_band = 0;             // m
   double fibre_density = 0, matrix_density = 0;  // kg/m^3, mass scaling included
   double thickness = 0;              // out-of-plane, m
