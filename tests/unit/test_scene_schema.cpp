@@ -185,6 +185,7 @@ TEST(SceneSchema, PhysicalRangesOfNamedKeys) {
 
 TEST(SceneSchema, LengthsModuliStrengthsDensitiesAndSpeedsMustBePositive) {
   const std::set<std::string> may_be_zero = {"tool.edge_radius_um", "cut.start_gap_um", "specimen.margin_ahead_mm", "specimen.margin_behind_mm",
+                                             "specimen.entry_ramp_mm",  // 0: a vertical front face
                                              "numerics.global_damping_per_us",  // a rate: 0 is "none"
                                              "output.checkpoint_interval_us"};  // 0: no checkpoints
   const std::vector<std::string> positive_units = {"_um", "_mm", "_GPa", "_MPa", "_kg_per_m3", "_m_per_s", "_us"};
