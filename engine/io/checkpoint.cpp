@@ -62,6 +62,7 @@ void forEachArray(World& w, SimulationState& s, RunLoopState& r, F&& f) {
   f("pairs/i", c.i); f("pairs/j", c.j); f("pairs/bond", c.bond); f("pairs/spring", c.spring);
   f("pairs/offset", c.offset); f("pairs/incidence", c.incidence);
   ToolState& t = w.tool;
+  f("boundary/absorbed", w.boundary.absorbed);
   f("tool/spring", t.spring); f("tool/candidates", t.candidates);
   f("tool/contour/normal_impulse", t.contour.normal_impulse);
   f("tool/contour/tangential_impulse", t.contour.tangential_impulse);

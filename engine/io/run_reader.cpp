@@ -413,7 +413,12 @@ std::optional<EnergySeries> RunReader::readEnergy() const {
   e.fracture_dissipated_J_per_mm = r("fracture_dissipated_J_per_mm");
   e.tool_work_J_per_mm = r("tool_work_J_per_mm");
   e.balance_error = r("balance_error");
-  e.outflow_J_per_mm = impl_->exists(g + "outflow_J_per_mm") ? r("outflow_J_per_mm") : std::vector<double>(t, 0.0);
+  const auto optional = [&](const char* n) {
+    return impl_->exists(g + n) ? r(n) : std::vector<double>(t, 0.0);
+  };
+  e.outflow_J_per_mm = optional("outflow_J_per_mm");
+  e.boundary_spring_J_per_mm = optional("boundary_spring_J_per_mm");
+  e.boundary_absorbed_J_per_mm = optional("boundary_absorbed_J_per_mm");
   return e;
 }
 
@@ -458,6 +463,7 @@ std::optional<RunSummary> RunReader::readSummary() const {
   d("mass_scaling_factor", s.mass_scaling_factor);
   d("outflow_mass_kg_per_mm", s.outflow_mass_kg_per_mm);
   d("outflow_energy_J_per_mm", s.outflow_energy_J_per_mm);
+  d("boundary_absorbed_J_per_mm", s.boundary_absorbed_J_per_mm);
   d("fastest_outflow_m_per_s", s.fastest_outflow_m_per_s);
   d("outflow_speed_bound_m_per_s", s.outflow_speed_bound_m_per_s);
   if (impl_->hasAttr(id, "outflow_momentum_N_s_per_mm")) {

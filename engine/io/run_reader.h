@@ -136,6 +136,8 @@ struct EnergySeries {
       damping_dissipated_J_per_mm, friction_dissipated_J_per_mm, fracture_dissipated_J_per_mm,
       tool_work_J_per_mm, balance_error;
   std::vector<double> outflow_J_per_mm;  // carried out through the outflow boundary; absent before: 0
+  // Stored in the absorbing sides' springs, and taken out by their dashpots; absent before: 0.
+  std::vector<double> boundary_spring_J_per_mm, boundary_absorbed_J_per_mm;
 };
 
 // /summary attributes.
@@ -150,6 +152,7 @@ struct RunSummary {
   // Through the outflow boundary; absent in files before it: 0.
   std::int64_t discs_outflow = 0;
   double outflow_mass_kg_per_mm = 0, outflow_energy_J_per_mm = 0;
+  double boundary_absorbed_J_per_mm = 0;  // by the absorbing sides' dashpots; absent before: 0
   std::array<double, 2> outflow_momentum_N_s_per_mm{0, 0};
   double fastest_outflow_m_per_s = 0, outflow_speed_bound_m_per_s = 0;
   std::int64_t active_particle_steps = 0;  // 0 in files written before it existed

@@ -30,7 +30,8 @@ const char* kEnergySeries[] = {"time_s", "kinetic_J_per_mm", "bond_J_per_mm", "c
                                "fracture_dissipated_J_per_mm", "fracture_mode_I_J_per_mm",
                                "fracture_mode_II_J_per_mm", "fracture_crushing_J_per_mm",
                                "fracture_released_J_per_mm", "tool_work_J_per_mm",
-                               "outflow_J_per_mm", "balance_error"};
+                               "outflow_J_per_mm", "boundary_spring_J_per_mm",
+                               "boundary_absorbed_J_per_mm", "balance_error"};
 }  // namespace
 
 RunWriter::RunWriter(const std::string& path) : path_(path) {
@@ -260,6 +261,8 @@ void RunWriter::flushSamples() {
                     column([&](auto& s) { return k * s.energy.fracture.released; }));
   h5::appendDoubles(e, "tool_work_J_per_mm", column([&](auto& s) { return k * s.energy.tool_work; }));
   h5::appendDoubles(e, "outflow_J_per_mm", column([&](auto& s) { return k * s.energy.outflow; }));
+  h5::appendDoubles(e, "boundary_spring_J_per_mm", column([&](auto& s) { return k * s.energy.boundary_spring; }));
+  h5::appendDoubles(e, "boundary_absorbed_J_per_mm", column([&](auto& s) { return k * s.energy.boundary_absorbed; }));
   h5::appendDoubles(e, "balance_error", column([](auto& s) { return s.balance_error; }));
   pending_.clear();
 }
@@ -391,6 +394,7 @@ void RunWriter::writeSummary(const RunSummary& r) {
   writeAttribute(g, "fracture_mode_II_J_per_mm", r.fracture_mode_II_J_per_mm);
   writeAttribute(g, "fracture_crushing_J_per_mm", r.fracture_crushing_J_per_mm);
   writeAttribute(g, "fracture_released_J_per_mm", r.fracture_released_J_per_mm);
+  writeAttribute(g, "boundary_absorbed_J_per_mm", r.boundary_absorbed_J_per_mm);
   writeAttribute(g, "particles", r.particles);
   writeAttribute(g, "bonds", r.bonds);
   writeAttribute(g, "steps", r.steps);

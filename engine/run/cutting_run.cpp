@@ -313,6 +313,7 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
   sum.fracture_mode_II_J_per_mm = fracture.mode_II * per_mm;
   sum.fracture_crushing_J_per_mm = fracture.crushing * per_mm;
   sum.fracture_released_J_per_mm = fracture.released * per_mm;
+  sum.boundary_absorbed_J_per_mm = sim.energy().boundary_absorbed * per_mm;
   sum.particles = static_cast<long>(w.particles.size());
   sum.bonds = static_cast<long>(w.bonds.size());
   sum.steps = sim.steps();

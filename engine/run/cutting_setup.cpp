@@ -62,6 +62,23 @@ double bondDampingTime(const BeamSection& s, double length, double light_mass, d
   return 2.0 * zeta / omega;
 }
 
+SideKind sideKindFrom(const std::string& name) {
+  if (name == "clamped") return SideKind::Clamped;
+  if (name == "absorbing") return SideKind::Absorbing;
+  if (name == "free") return SideKind::Free;
+  throw std::invalid_argument("unknown boundary kind \"" + name + "\"");  // the schema checked it
+}
+
+// Each absorbing side's springs stand for the material beyond it at its distance R from the
+// cut (absorbing_boundary.h): the bottom's from the cutting plane, the far face's from the
+// cut's end, the floor's face from the cut's start; at least the depth of cut.
+void addAbsorbingSides(const LatticeSpec& lattice, const LatticeSides& sides, const CuttingGeometry& g, World& w) {
+  const auto distance = [&](double d) { return std::max(d, g.depth_of_cut); };
+  if (lattice.bottom == SideKind::Absorbing) addAbsorbingSide(w, sides.bottom, distance(g.machined_surface_y));
+  if (lattice.ahead == SideKind::Absorbing) addAbsorbingSide(w, sides.ahead, distance(g.workpiece_width - g.cut_length));
+  if (lattice.behind == SideKind::Absorbing) addAbsorbingSide(w, sides.behind, distance(lattice.floor_behind));
+}
+
 }  // namespace
 
 void applyMaterial(const SceneSpec& scene, World& w) {
@@ -109,14 +126,18 @@ CuttingSetup buildCuttingSetup(const SceneSpec& scene) {
   lattice.floor_height = g.machined_surface_y;
   lattice.entry_ramp = scene.specimen.entry_ramp_mm * 1e-3;
   lattice.clamp_band = scene.specimen.clamp_band_um * 1e-6;
+  lattice.bottom = sideKindFrom(scene.specimen.bottom_boundary);
+  lattice.ahead = sideKindFrom(scene.specimen.ahead_boundary);
+  lattice.behind = sideKindFrom(scene.specimen.behind_boundary);
   lattice.fibre_density = scene.specimen.fibre_density_kg_per_m3 * mass_scale;
   lattice.matrix_density = scene.specimen.matrix_density_kg_per_m3 * mass_scale;
   lattice.thickness = g.thickness;
-  buildLattice(lattice, w);
+  const LatticeSides sides = buildLattice(lattice, w);
   if (w.particles.size() == 0)
     throw std::invalid_argument("the workpiece holds no disc: enlarge it or refine the discs");
 
   applyMaterial(scene, w);
+  addAbsorbingSides(lattice, sides, g, w);
 
   const ToolSpec& ts = scene.tool;
   w.tool.shape.emplace(toolGeometryFrom(ts));

@@ -24,6 +24,8 @@ struct RunSummary {
   // The fracture account by part (engine/run/simulation.h: FractureAccount).
   double fracture_mode_I_J_per_mm = 0, fracture_mode_II_J_per_mm = 0, fracture_crushing_J_per_mm = 0,
          fracture_released_J_per_mm = 0;
+  // Taken out of the model by the absorbing sides' dashpots (engine/specimen/absorbing_boundary.h).
+  double boundary_absorbed_J_per_mm = 0;
   long particles = 0, bonds = 0, steps = 0;
   long active_particle_steps = 0;  // discs integrated, summed over the steps (sleep saves the rest)
   double time_step_s = 0, simulated_time_s = 0, wall_time_s = 0, particle_steps_per_s = 0;

@@ -33,7 +33,7 @@ double pairReducedMass(double a, double b) { return a * b / (a + b); }
 
 double EnergySnapshot::balanceError(double initial_stored) const {
   const double work = tool_work + external_work;
-  const double accounted = stored() + dissipated() + outflow - initial_stored;
+  const double accounted = stored() + dissipated() + outflow + boundary_absorbed - initial_stored;
   const double scale = std::max(std::abs(work), std::abs(accounted));
   if (scale <= 0) return 0;
   return std::abs(accounted - work) / scale;
@@ -430,6 +430,7 @@ void Simulation::driftChunk(int t, int threads) {
   thread_[t].disp_sq = max_disp_sq;
   thread_[t].first_bad = first_bad;
   addExternalLoadsToChunk(lo, hi);
+  addBoundaryForcesToChunk(lo, hi, true);
 }
 
 long Simulation::firstBadDisc(int threads) const {
@@ -578,6 +579,7 @@ void Simulation::resetForceSums() {
     p.fx[q] = p.fy[q] = p.torque[q] = 0;
   }
   addExternalLoadsToChunk(0, activeParticleCount());
+  addBoundaryForcesToChunk(0, activeParticleCount(), false);
 }
 
 // The drift starts this step's sums of its chunk's discs with their external loads (before the
@@ -595,6 +597,26 @@ void Simulation::addExternalLoadsToChunk(long lo, long hi) {
       p.fy[l->disc] = l->fy;
       p.torque[l->disc] = l->torque;
     }
+}
+
+void Simulation::addBoundaryForcesToChunk(long lo, long hi, bool book) {
+  BoundaryAnchors& a = w_.boundary;
+  if (lo >= hi || a.empty()) return;
+  ParticleArrays& p = w_.particles;
+  const double dt = params_.time_step;
+  const std::int32_t first = activeParticle(lo), last = activeParticle(hi - 1);
+  for (std::size_t k = std::lower_bound(a.disc.begin(), a.disc.end(), first) - a.disc.begin();
+       k < a.size() && a.disc[k] <= last; ++k) {
+    const std::int32_t i = a.disc[k];
+    if (p.asleep[i]) continue;
+    const Sym2 &z = a.dashpot[k], &c = a.spring[k];
+    const double vx = p.vx[i], vy = p.vy[i];
+    const double ux = p.x[i] - a.rest_x[k], uy = p.y[i] - a.rest_y[k];
+    const double zvx = z.xx * vx + z.xy * vy, zvy = z.xy * vx + z.yy * vy;
+    p.fx[i] -= zvx + c.xx * ux + c.xy * uy;
+    p.fy[i] -= zvy + c.xy * ux + c.yy * uy;
+    if (book) a.absorbed[k] += dt * (zvx * vx + zvy * vy);
+  }
 }
 
 // The terms that waited for the gather, for the discs of its chunk [lo, hi) (awake positions),
@@ -846,6 +868,14 @@ EnergySnapshot Simulation::energy() const {
       if (overlap > 0) e.contact += normalSpringEnergy(overlap, tl);
       e.contact += 0.5 * tl.tangential_stiffness * w_.tool.spring[i] * w_.tool.spring[i];
     }
+  }
+  const BoundaryAnchors& a = w_.boundary;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const std::int32_t i = a.disc[k];
+    const Sym2& c = a.spring[k];
+    const double ux = p.x[i] - a.rest_x[k], uy = p.y[i] - a.rest_y[k];
+    e.boundary_spring += 0.5 * (c.xx * ux * ux + 2 * c.xy * ux * uy + c.yy * uy * uy);
+    e.boundary_absorbed += a.absorbed[k];
   }
   e.damping_dissipated += tool_damping_dissipated_;
   e.friction_dissipated += tool_friction_dissipated_;

@@ -42,13 +42,15 @@ struct FractureAccount {
 
 struct EnergySnapshot {
   double kinetic = 0, bond = 0, contact = 0;  // J, stored
+  double boundary_spring = 0;                 // J, stored in the absorbing sides' springs
+  double boundary_absorbed = 0;               // J, taken out by the absorbing sides' dashpots
   double damping_dissipated = 0, friction_dissipated = 0, fracture_dissipated = 0;  // J
   double tool_work = 0, external_work = 0;    // J, done on the particles
   double outflow = 0;                         // J, carried out through the outflow boundary
   FractureAccount fracture;                   // fracture_dissipated by part
-  double stored() const { return kinetic + bond + contact; }
+  double stored() const { return kinetic + bond + contact + boundary_spring; }
   double dissipated() const { return damping_dissipated + friction_dissipated + fracture_dissipated; }
-  // |stored + dissipated + outflow - work| relative to the larger of work and the accounted sum.
+  // |stored + dissipated + outflow + boundary_absorbed - work| relative to the larger of work and the accounted sum.
   double balanceError(double initial_stored) const;
 };
 
@@ -143,6 +145,9 @@ class Simulation {
   void bondLoop(int t, int threads);
   void resetForceSums();       // the constructor's: zero sums, the external loads added
   void addExternalLoadsToChunk(long lo, long hi);  // the drift chunk's discs (awake positions)
+  // The absorbing sides' dashpot and spring forces on the chunk's discs; with `book`, the
+  // dashpots' dissipation over the step too (at the half-step velocity, as damping's).
+  void addBoundaryForcesToChunk(long lo, long hi, bool book);
   void addDeferredTerms(long lo, long hi);  // into the gather chunk's discs
   template <class Term>
   void addDeferred(const std::vector<Term>& terms, std::int32_t first, std::int32_t last);

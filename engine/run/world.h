@@ -7,6 +7,7 @@
 
 #include "engine/geometry/tool_shape.h"
 #include "engine/laws/contact_laws.h"
+#include "engine/model/boundary_anchors.h"
 #include "engine/model/bond_arrays.h"
 #include "engine/model/pair_list.h"
 #include "engine/model/particle_arrays.h"
@@ -56,6 +57,8 @@ struct World {
   // Faces of a section crushed by softening (deriveCrackContacts).
   std::array<ContactParams, kBondTypeCount> crushed_contact{};
   double thickness = 0;  // out-of-plane thickness, m
+  // Dashpots and springs of the absorbing sides (engine/specimen/absorbing_boundary.h).
+  BoundaryAnchors boundary;
   // Unit fibre axis of the lattice (buildLattice): the frame of the stress-based failure rules.
   Vec2 fibre_direction{1, 0};
   // Static gather index of bonds: particle p has entries [bond_offset[p], bond_offset[p+1])

@@ -130,7 +130,13 @@ std::vector<KeyDescriptor> buildSchema() {
   k.push_back(numberKey(CHIPDEM_SCENE_FIELD(specimen.margin_behind_mm), nonNegative(),
                         "machined floor (below the cut) kept behind the tool's start, mm"));
   k.push_back(numberKey(CHIPDEM_SCENE_FIELD(specimen.clamp_band_um), positive(),
-                        "width of the clamped band at the bottom and at the far end, um"));
+                        "width of the clamped band of each clamped side, um"));
+  k.push_back(nameKey(CHIPDEM_SCENE_FIELD(specimen.bottom_boundary), boundaryKindNames,
+                      "what holds the workpiece's bottom face"));
+  k.push_back(nameKey(CHIPDEM_SCENE_FIELD(specimen.ahead_boundary), boundaryKindNames,
+                      "what holds the workpiece's far face, ahead of the tool"));
+  k.push_back(nameKey(CHIPDEM_SCENE_FIELD(specimen.behind_boundary), boundaryKindNames,
+                      "what holds the machined floor's face behind the tool's start"));
   k.push_back(numberKey(CHIPDEM_SCENE_FIELD(specimen.entry_ramp_mm), nonNegative(),
                         "length over which the free surface rises from the cut plane to the full depth "
                         "of cut at the workpiece's front face, mm (0: a vertical front face)"));
@@ -319,6 +325,8 @@ std::string formatKeyValue(const KeyDescriptor& key, const SceneSpec& spec) {
   }
   return {};
 }
+
+std::vector<std::string> boundaryKindNames() { return {"clamped", "absorbing", "free"}; }
 
 std::vector<std::string> differingKeys(const SceneSpec& a, const SceneSpec& b) {
   SceneSpec& left = const_cast<SceneSpec&>(a);  // accessors only read here

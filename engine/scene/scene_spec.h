@@ -3,6 +3,7 @@
 // matching the TOML key `section.key` (e.g. tool.rake_angle_deg <-> tool.rake_angle_deg).
 // Values are in the units of the key; the engine converts to SI when it builds the World.
 #include <string>
+#include <vector>
 
 namespace chipdem {
 
@@ -32,6 +33,9 @@ inline BondTypeSpec withToughness(BondTypeSpec b, double mode_I, double mode_II,
   return b;
 }
 
+// The values of specimen.<side>_boundary: "clamped", "absorbing", "free".
+std::vector<std::string> boundaryKindNames();
+
 struct SpecimenSpec {
   double disc_diameter_um = 7.0;
   double fibre_orientation_deg = 45.0;  // [0, 180), from +x counter-clockwise
@@ -41,7 +45,9 @@ struct SpecimenSpec {
   double margin_below_cut_mm = 0.12;    // material kept under the machined surface
   double margin_ahead_mm = 0.10;        // material kept ahead of the tool's final position
   double margin_behind_mm = 0.05;       // machined floor behind the tool's start (supports it)
-  double clamp_band_um = 15;            // clamped band at the bottom and at the far end
+  double clamp_band_um = 15;            // clamped band of each clamped side
+  // What holds each side: "clamped" (a band), "absorbing" (dashpots and springs), "free".
+  std::string bottom_boundary = "clamped", ahead_boundary = "clamped", behind_boundary = "free";
   double entry_ramp_mm = 0;             // the free surface's rise from the cut plane at the front face (0: none)
 };
 

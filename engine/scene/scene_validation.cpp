@@ -57,6 +57,15 @@ std::optional<Violation> clampBandAtLeastOneDisc(const SceneSpec& s) {
                    "the clamped band must be at least one disc diameter wide"};
 }
 
+// Free on every side, the tool would push the workpiece away as a whole.
+std::optional<Violation> someSideHoldsTheWorkpiece(const SceneSpec& s) {
+  const SpecimenSpec& p = s.specimen;
+  if (p.bottom_boundary != "free" || p.ahead_boundary != "free" || p.behind_boundary != "free")
+    return std::nullopt;
+  return Violation{{"specimen.bottom_boundary", "specimen.ahead_boundary", "specimen.behind_boundary"},
+                   "at least one side must be \"clamped\" or \"absorbing\", or nothing holds the workpiece"};
+}
+
 std::optional<Violation> rakeFaceCoversDepthOfCut(const SceneSpec& s) {
   if (s.tool.rake_face_length_mm >= s.cut.depth_of_cut_mm) return std::nullopt;
   return Violation{{"tool.rake_face_length_mm", "cut.depth_of_cut_mm"},
@@ -115,7 +124,8 @@ std::optional<Violation> wakeDistanceSpansDiscs(const SceneSpec& s) {
 const std::vector<ConsistencyRule>& consistencyRules() {
   static const std::vector<ConsistencyRule> rules = {
       wedgeMustNotVanish,         cutDeeperThanOneDisc,    edgeRadiusWithinDepthOfCut,
-      forceSamplesAtLeastAsOftenAsFrames, clampBandAtLeastOneDisc, rakeFaceCoversDepthOfCut,
+      forceSamplesAtLeastAsOftenAsFrames, clampBandAtLeastOneDisc, someSideHoldsTheWorkpiece,
+      rakeFaceCoversDepthOfCut,
       bondsCrushBeforeDeepOverlap,
       wakeDistanceSpansDiscs,
   };

@@ -31,7 +31,16 @@ struct LatticeIndexHash {
 
 }  // namespace
 
-void buildLattice(const LatticeSpec& s, World& world) {
+namespace {
+
+// Which sides a lattice site outside the workpiece lies beyond (bottom, ahead, behind).
+struct Beyond {
+  bool bottom, ahead, behind;
+};
+
+}  // namespace
+
+LatticeSides buildLattice(const LatticeSpec& s, World& world) {
   const double d = s.disc_diameter, r = 0.5 * d, h = d * std::sqrt(3.0) / 2.0;
   const Vec2 along(std::cos(s.fibre_orientation_rad), std::sin(s.fibre_orientation_rad));
   const Vec2 across = perp(along);
@@ -40,7 +49,7 @@ void buildLattice(const LatticeSpec& s, World& world) {
   // and columns to visit. The lattice origin sits at (0, 0), where the cut begins.
   double u_lo = 1e300, u_hi = -1e300, v_lo = 1e300, v_hi = -1e300;
   const double x0 = -s.floor_behind;
-  for (const Vec2& c : {Vec2(x0, 0), Vec2(s.width, 0), Vec2(x0, s.height), Vec2(s.width, s.height)}) {
+  for (const Vec2& c : {Vec2(x0, s.base), Vec2(s.width, s.base), Vec2(x0, s.height), Vec2(s.width, s.height)}) {
     u_lo = std::min(u_lo, c.dot(along));
     u_hi = std::max(u_hi, c.dot(along));
     v_lo = std::min(v_lo, c.dot(across));
@@ -53,17 +62,25 @@ void buildLattice(const LatticeSpec& s, World& world) {
   const double eps = 1e-9 * d;
   // Keep discs whose centre lies at least a radius inside the rectangle's bottom/right/left
   // and below the free surface, so the faces are flat to within the lattice roughness.
-  auto inside = [&](const Vec2& c) {
+  const auto beyond = [&](const Vec2& c) {
+    return Beyond{c.y() < s.base + r - eps, c.x() > s.width - r + eps, c.x() < x0 + r - eps};
+  };
+  const auto inside = [&](const Vec2& c) {
     const double rise = s.entry_ramp > 0 ? std::clamp(c.x() / s.entry_ramp, 0.0, 1.0) : 1.0;
     const double top = c.x() < r - eps ? s.floor_height : s.floor_height + rise * (s.height - s.floor_height);
-    return c.x() >= x0 + r - eps && c.x() <= s.width - r + eps && c.y() >= r - eps &&
-           c.y() <= top - r + eps;
+    const Beyond b = beyond(c);
+    return !b.bottom && !b.ahead && !b.behind && c.y() <= top - r + eps;
   };
   ParticleArrays& p = world.particles;
   std::unordered_map<LatticeIndex, std::int32_t, LatticeIndexHash> index;
   auto centre = [&](long col, long row) {
     const double u = (col + 0.5 * (row & 1)) * d;
     return Vec2(u * along + (row * h) * across);
+  };
+  const auto clamped = [&](const Vec2& c) {
+    return (s.bottom == SideKind::Clamped && c.y() < s.base + s.clamp_band) ||
+           (s.ahead == SideKind::Clamped && c.x() > s.width - s.clamp_band) ||
+           (s.behind == SideKind::Clamped && c.x() < x0 + s.clamp_band);
   };
   for (long row = row_lo; row <= row_hi; ++row) {
     const bool fibre = isFibreRow(row, s.fibre_volume_fraction);
@@ -73,11 +90,11 @@ void buildLattice(const LatticeSpec& s, World& world) {
       const auto id = p.add(c.x(), c.y(), r, fibre ? s.fibre_density : s.matrix_density,
                             s.thickness, fibre ? ParticleKind::Fibre : ParticleKind::Matrix);
       index[{col, row}] = static_cast<std::int32_t>(id);
-      const bool clamp = c.y() < s.clamp_band || c.x() > s.width - s.clamp_band;
-      if (clamp) p.setClamped(id, true);
+      if (clamped(c)) p.setClamped(id, true);
     }
   }
-  // Bonds to the +col neighbour and the two neighbours in the next row, each pair once.
+  // Bonds to the +col neighbour and the two neighbours in the next row, each pair once; the
+  // sides' discs from the neighbours missing across them.
   auto link = [&](std::int32_t a, std::int32_t b, bool along_row) {
     const Vec2 dir = Vec2(p.x[b] - p.x[a], p.y[b] - p.y[a]);
     const double len = dir.norm();
@@ -85,18 +102,40 @@ void buildLattice(const LatticeSpec& s, World& world) {
                                    static_cast<ParticleKind>(p.kind[b]), along_row);
     world.bonds.add(a, b, t, len, dir.x() / len, dir.y() / len);
   };
+  LatticeSides sides;
+  sides.bottom.outward = Vec2(0, -1);
+  sides.ahead.outward = Vec2(1, 0);
+  sides.behind.outward = Vec2(-1, 0);
   for (long row = row_lo; row <= row_hi; ++row)
     for (long col = col_lo; col <= col_hi; ++col) {
       const auto self = index.find({col, row});
       if (self == index.end()) continue;
-      const long shift = (row & 1) ? 0 : -1;  // next-row neighbours: cols col+shift, col+shift+1
-      const LatticeIndex neighbours[3] = {{col + 1, row}, {col + shift, row + 1},
-                                          {col + shift + 1, row + 1}};
-      for (int k = 0; k < 3; ++k) {
-        const auto other = index.find(neighbours[k]);
-        if (other != index.end()) link(self->second, other->second, k == 0);
+      const long shift = (row & 1) ? 0 : -1;  // next- and previous-row neighbours: cols col+shift, col+shift+1
+      const LatticeIndex neighbours[6] = {{col + 1, row},         {col + shift, row + 1},
+                                          {col + shift + 1, row + 1}, {col - 1, row},
+                                          {col + shift, row - 1}, {col + shift + 1, row - 1}};
+      for (int k = 0; k < 6; ++k) {
+        const LatticeIndex& at = neighbours[k];
+        const auto other = index.find(at);
+        if (other != index.end()) {
+          if (k < 3) link(self->second, other->second, k == 0);
+          continue;
+        }
+        // A bond the side cuts: the one this disc would have with the missing neighbour.
+        const Vec2 c = centre(at.col, at.row), from(p.x[self->second], p.y[self->second]);
+        const Beyond b = beyond(c);
+        const ParticleKind missing = isFibreRow(at.row, s.fibre_volume_fraction) ? ParticleKind::Fibre : ParticleKind::Matrix;
+        const BondType type = bondTypeFor(static_cast<ParticleKind>(p.kind[self->second]), missing, at.row == row);
+        for (BoundarySide* side : {b.bottom ? &sides.bottom : nullptr, b.ahead ? &sides.ahead : nullptr,
+                                   b.behind ? &sides.behind : nullptr})
+          if (side) {
+            side->discs.push_back(self->second);
+            side->directions.push_back((c - from).normalized());
+            side->types.push_back(type);
+          }
       }
     }
+  return sides;
 }
 
 }  // namespace chipdem

@@ -69,6 +69,20 @@ TEST(SceneConsistency, ClampBandTooNarrowForTheCoarsePresetDiscs) {
   EXPECT_CONTAINS(loadError(sources), "specimen.disc_diameter_um = 14 (set at preset 'preview'");
 }
 
+TEST(SceneConsistency, EverySideFreeHoldsNothing) {
+  const std::string message = loadError(fromSets({"specimen.bottom_boundary=free", "specimen.ahead_boundary=free"}));
+  EXPECT_CONTAINS(message, "specimen.bottom_boundary = \"free\"");
+  EXPECT_CONTAINS(message, "specimen.behind_boundary = \"free\"");
+  EXPECT_CONTAINS(message, "nothing holds the workpiece");
+  EXPECT_NO_THROW(loadScene(fromSets({"specimen.bottom_boundary=absorbing", "specimen.ahead_boundary=free"})));
+}
+
+TEST(SceneConsistency, UnknownSideKindNamesTheChoices) {
+  const std::string message = loadError(fromSets({"specimen.bottom_boundary=sponge"}));
+  EXPECT_CONTAINS(message, "specimen.bottom_boundary");
+  EXPECT_CONTAINS(message, "absorbing");
+}
+
 TEST(SceneConsistency, RakeFaceShorterThanDepthOfCut) {
   const std::string message = loadError(fromSets({"tool.rake_face_length_mm=0.04"}));
   EXPECT_CONTAINS(message, "tool.rake_face_length_mm = 0.04");
