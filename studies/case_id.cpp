@@ -14,6 +14,7 @@ namespace {
 const char* kTheta = "specimen.fibre_orientation_deg";
 const char* kRake = "tool.rake_angle_deg";
 const char* kDepth = "cut.depth_of_cut_mm";
+const char* kPreset = "preset";
 
 double numberOf(const SceneValue& value) {
   if (auto* integer = std::get_if<long long>(&value)) return static_cast<double>(*integer);
@@ -74,6 +75,7 @@ std::string axisAbbreviation(const std::string& dotted_key) {
   if (dotted_key == kTheta) return "theta";
   if (dotted_key == kRake) return "rake";
   if (dotted_key == kDepth) return "doc";
+  if (dotted_key == kPreset) return "";  // the preset's name says enough: "theta045_fine"
   const std::vector<std::string> segments = split(dotted_key, '.');
   std::string abbreviation;
   for (std::size_t i = 0; i + 1 < segments.size(); ++i)

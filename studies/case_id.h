@@ -10,8 +10,8 @@
 
 namespace chipdem::studies {
 
-// "theta", "rake", "doc" for the named keys; otherwise the first letter of each table and of
-// each word of the leaf: "tool.edge_radius_um" -> "teru",
+// "theta", "rake", "doc" for the named keys, "" for `preset` (its value names it); otherwise
+// the first letter of each table and of each word of the leaf: "tool.edge_radius_um" -> "teru",
 // "bonds.matrix.tensile_strength_MPa" -> "bmtsm".
 std::string axisAbbreviation(const std::string& dotted_key);
 

@@ -32,6 +32,27 @@ std::vector<Assignment> grid(const std::vector<const StudyAxis*>& axes) {
   return out;
 }
 
+// An [[also]] grid: its values for the axes it names, every value of the others.
+std::vector<Assignment> alsoGrid(const StudyDefinition& study, const StudyAlso& also) {
+  std::vector<StudyAxis> axes = study.axes;
+  for (const StudyAlso::AxisValues& named : also.named) axes[named.axis].values = named.values;
+  std::vector<const StudyAxis*> pointers;
+  for (const StudyAxis& axis : axes) pointers.push_back(&axis);
+  return grid(pointers);
+}
+
+// The grid of the axes, then each [[also]] grid in file order.
+std::vector<Assignment> gridWithAlso(const StudyDefinition& study) {
+  std::vector<const StudyAxis*> axes;
+  for (const StudyAxis& axis : study.axes) axes.push_back(&axis);
+  std::vector<Assignment> out = grid(axes);
+  for (const StudyAlso& also : study.also) {
+    const std::vector<Assignment> more = alsoGrid(study, also);
+    out.insert(out.end(), more.begin(), more.end());
+  }
+  return out;
+}
+
 std::vector<Assignment> zipped(const StudyDefinition& study) {
   std::vector<Assignment> out(study.axes.front().values.size());
   for (std::size_t i = 0; i < out.size(); ++i)
@@ -102,9 +123,14 @@ std::string withStudyLocations(std::string message, const StudyDefinition& study
   std::vector<std::pair<std::string, SourceLocation>> places;
   if (study.preset) places.emplace_back(overrideText("preset", study.preset->value), study.preset->where);
   for (const StudyOverride& o : study.overrides) places.emplace_back(overrideText(o.key->key, o.value.value), o.value.where);
-  for (std::size_t a = 0; a < study.axes.size() && a < parameters.size(); ++a)
-    for (const StudyValue& v : study.axes[a].values)
-      if (v.value == parameters[a].second) places.emplace_back(overrideText(parameters[a].first, v.value), v.where);
+  auto placeValues = [&](std::size_t a, const std::vector<StudyValue>& values) {
+    for (const StudyValue& v : values)
+      if (a < parameters.size() && v.value == parameters[a].second)
+        places.emplace_back(overrideText(parameters[a].first, v.value), v.where);
+  };
+  for (std::size_t a = 0; a < study.axes.size(); ++a) placeValues(a, study.axes[a].values);
+  for (const StudyAlso& also : study.also)
+    for (const StudyAlso::AxisValues& named : also.named) placeValues(named.axis, named.values);
   for (const auto& [text, where] : places) {
     const std::string from = "--set '" + text + "'", to = describeLocation(where);
     for (std::size_t at = message.find(from); at != std::string::npos; at = message.find(from, at + to.size()))
@@ -136,9 +162,7 @@ std::vector<Assignment> combineAxes(const StudyDefinition& study) {
   if (study.axes.empty()) return {Assignment{}};
   if (study.combine == Combine::kZip) return zipped(study);
   if (study.combine == Combine::kOneAtATime) return oneAtATime(study);
-  std::vector<const StudyAxis*> axes;
-  for (const StudyAxis& axis : study.axes) axes.push_back(&axis);
-  return grid(axes);
+  return gridWithAlso(study);
 }
 
 std::vector<std::string> caseOverrides(const StudyDefinition& study, const Assignment& parameters) {

@@ -18,7 +18,8 @@ struct StudyCase {
   std::string resolved_toml;  // printScene(scene): what DIR/cases/<id>/scene.toml holds
 };
 
-// The (key, value) assignments of every case, in order: a grid varies the last axis fastest;
+// The (key, value) assignments of every case, in order: a grid varies the last axis fastest,
+// then each [[also]] grid follows (its values for the axes it names, all values of the others);
 // a zip takes the i-th value of every axis; one-at-a-time, for each point of the crossed axes
 // (those without a base, as a grid), the base case then each knob's other values with the other
 // knobs at their base. Every assignment names every axis. One empty assignment when there are

@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string> kTopLevelKeys = {"name", "description", "scene", "preset",
-                                                "combine", "overrides", "axis"};
+                                                "combine", "overrides", "axis", "also"};
 const std::vector<std::string> kAxisKeys = {"key", "values", "start", "stop", "step", "base", "reference"};
 
 SourceLocation locationOf(const toml::source_region& region, const std::string& origin) {
@@ -263,6 +263,67 @@ void checkMarks(const StudyDefinition& study) {
                                           "(the value that knob keeps while another varies)");
 }
 
+// The values an [[also]] entry gives its axis: a list, or one value.
+std::vector<StudyValue> alsoValues(const KeyDescriptor& key, const toml::node& node, const std::string& origin) {
+  if (node.is_array()) return listValues(key, node, origin);
+  return {checkedNode(key, node, origin)};
+}
+
+std::string axisKeyList(const StudyDefinition& study) {
+  std::string keys;
+  for (const StudyAxis& axis : study.axes) keys += (keys.empty() ? "" : ", ") + axis.key->key;
+  return keys.empty() ? "(none)" : keys;
+}
+
+std::size_t axisIndexOf(const StudyDefinition& study, const std::string& dotted, const SourceLocation& where) {
+  for (std::size_t a = 0; a < study.axes.size(); ++a)
+    if (study.axes[a].key->key == dotted) return a;
+  throw StudyError(where, "[[also]] names '" + dotted + "', which is not an axis of this study; its axes: " +
+                              axisKeyList(study));
+}
+
+// An [[also]] table's entries, dotted keys quoted or as TOML sub-tables, like [overrides].
+void collectAlso(const toml::table& table, const std::string& prefix, const StudyDefinition& study,
+                 std::vector<StudyAlso::AxisValues>& out) {
+  for (auto&& [name, node] : table) {
+    const std::string dotted = prefix.empty() ? std::string(name.str()) : prefix + "." + std::string(name.str());
+    if (const toml::table* sub = node.as_table(); sub && !findSceneKey(dotted)) {
+      collectAlso(*sub, dotted, study, out);
+      continue;
+    }
+    const std::size_t axis = axisIndexOf(study, dotted, locationOf(name.source(), study.origin));
+    out.push_back({axis, alsoValues(*study.axes[axis].key, node, study.origin)});
+  }
+}
+
+StudyAlso parseAlso(const toml::node& node, const StudyDefinition& study) {
+  const toml::table* table = node.as_table();
+  if (!table) throw StudyError(locationOf(node.source(), study.origin), "each [[also]] must be a table of axis keys");
+  StudyAlso also;
+  also.where = locationOf(table->source(), study.origin);
+  collectAlso(*table, "", study, also.named);
+  if (also.named.empty()) throw StudyError(also.where, "[[also]] names no axis; give other values for some of: " + axisKeyList(study));
+  std::sort(also.named.begin(), also.named.end(), [](const auto& a, const auto& b) { return a.axis < b.axis; });
+  for (std::size_t k = 1; k < also.named.size(); ++k)
+    if (also.named[k].axis == also.named[k - 1].axis)
+      throw StudyError(also.named[k].values.front().where,
+                       "[[also]] names " + study.axes[also.named[k].axis].key->key + " twice; name each axis once");
+  return also;
+}
+
+// [[also]] refers to the axes, so it is read once they all are, wherever it stands in the file.
+std::vector<StudyAlso> parseAlsoTables(const toml::node& node, const StudyDefinition& study) {
+  std::vector<StudyAlso> also;
+  if (const toml::array* array = node.as_array()) {
+    for (const toml::node& element : *array) also.push_back(parseAlso(element, study));
+  } else {
+    also.push_back(parseAlso(node, study));
+  }
+  if (study.combine != Combine::kGrid && !also.empty())
+    throw StudyError(also.front().where, "[[also]] adds grids of further cases; it needs combine = \"grid\"");
+  return also;
+}
+
 void applyTopLevel(const std::string& key, const toml::node& node, const std::string& base_dir, StudyDefinition& s) {
   const std::string& origin = s.origin;
   if (key == "name") {
@@ -285,7 +346,7 @@ void applyTopLevel(const std::string& key, const toml::node& node, const std::st
     const toml::table* table = node.as_table();
     if (!table) throw StudyError(locationOf(node.source(), origin), "overrides must be a table of scene keys");
     collectOverrides(*table, "", origin, s.overrides);
-  } else {
+  } else if (key == "axis") {
     s.axes = parseAxes(node, origin);
   }
 }
@@ -328,6 +389,7 @@ StudyDefinition parseStudy(std::string_view text, const std::string& origin, con
       throwUnknown("study key", key, node, kTopLevelKeys, locationOf(name.source(), origin));
     applyTopLevel(key, node, base_dir, study);
   }
+  if (const toml::node* also = table.get("also")) study.also = parseAlsoTables(*also, study);
   checkDistinctKeys(study);
   checkZipLengths(study);
   checkMarks(study);

@@ -1,6 +1,7 @@
 #pragma once
 // A study file (TOML, see docs/studies.md): a base scene, a preset, overrides and sweep axes over
-// scene keys, combined as a full grid, zipped, or one knob at a time around a base point. Parsing checks every key and every value against
+// scene keys, combined as a full grid (with further `[[also]]` grids), zipped, or one knob at a time
+// around a base point. Parsing checks every key and every value against
 // the scene schema (type, range, allowed names) and names file, line and key on any problem.
 #include <optional>
 #include <string>
@@ -36,6 +37,17 @@ struct StudyAxis {
   bool isKnob() const { return base.has_value(); }
 };
 
+// `[[also]]`: further cases of a grid, over other values of some axes (e.g. two orientations also
+// at a finer preset); the axes it does not name keep all their values.
+struct StudyAlso {
+  struct AxisValues {
+    std::size_t axis = 0;             // into StudyDefinition::axes
+    std::vector<StudyValue> values;   // at least one, each valid for the axis' key
+  };
+  std::vector<AxisValues> named;      // in axis order
+  SourceLocation where;               // of the [[also]] table
+};
+
 struct StudyOverride {
   const KeyDescriptor* key = nullptr;
   StudyValue value;
@@ -50,6 +62,7 @@ struct StudyDefinition {
   std::optional<StudyValue> preset;       // `preset`
   std::vector<StudyOverride> overrides;   // [overrides], sorted by key (each key once)
   std::vector<StudyAxis> axes;            // [[axis]], in file order
+  std::vector<StudyAlso> also;            // [[also]], in file order (grid only)
   Combine combine = Combine::kGrid;
   SourceLocation combine_where;           // of `combine` (the file when not given)
 
