@@ -6,27 +6,14 @@
 
 #include "studies/study_cases.h"
 #include "studies/study_definition.h"
+#include "tests/studies/study_parse_support.h"
 
 namespace chipdem::studies {
 namespace {
 
-StudyDefinition parse(const std::string& text) { return parseStudy(text, "study.toml", CHIPDEM_SOURCE_DIR); }
-
-std::vector<std::string> idsOf(const std::string& text) {
-  std::vector<std::string> ids;
-  for (const StudyCase& c : expandCases(parse(text))) ids.push_back(c.id);
-  return ids;
-}
-
-std::string errorOf(const std::string& text) {
-  try {
-    expandCases(parse(text));
-  } catch (const StudyError& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "no error for:\n" << text;
-  return "";
-}
+using testing_support::errorOf;
+using testing_support::idsOf;
+using testing_support::parse;
 
 const std::string kThetaAndPreset =
     "[[axis]]\nkey = \"specimen.fibre_orientation_deg\"\nvalues = [0, 45, 90]\n"

@@ -1,0 +1,32 @@
+#pragma once
+// Helpers of the study-file tests: parse a study text, its case ids, the error it gives.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "studies/study_cases.h"
+#include "studies/study_definition.h"
+
+namespace chipdem::studies::testing_support {
+
+inline StudyDefinition parse(const std::string& text) { return parseStudy(text, "study.toml", CHIPDEM_SOURCE_DIR); }
+
+inline std::vector<std::string> idsOf(const std::string& text) {
+  std::vector<std::string> ids;
+  for (const StudyCase& c : expandCases(parse(text))) ids.push_back(c.id);
+  return ids;
+}
+
+// The message of the StudyError that parsing (and loading every case) throws.
+inline std::string errorOf(const std::string& text) {
+  try {
+    expandCases(parse(text));
+  } catch (const StudyError& error) {
+    return error.what();
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return "";
+}
+
+}  // namespace chipdem::studies::testing_support
