@@ -1,4 +1,4 @@
-// `chipdem study FILE --out DIR [--jobs N] [--render] [--list-cases] [--case ID] [--collect]`
+// `chipdem study FILE --out DIR [--jobs N] [--render] [--measured CSV] [--list-cases] [--case ID] [--collect]`
 #include <unistd.h>
 
 #include <iostream>
@@ -52,6 +52,10 @@ CommandAction registerStudyCommand(CLI::App& app) {
   sub->add_option("--case", a->run.only_case, "Run only this case (for job arrays; no summary)");
   sub->add_flag("--collect", a->run.collect, "Build the summary and plots from what is on disk; run nothing");
   sub->add_flag("--retry-failed", a->run.retry_failed, "Also rerun cases that failed before");
+  sub->add_option("--measured", a->run.measured_file,
+                  "Measured forces (CSV: swept keys, F_c_N_per_mm, F_t_N_per_mm, source): drawn in the plots, "
+                  "differences in summary.csv")
+      ->check(CLI::ExistingFile);
   sub->add_flag("--quiet,-q", a->quiet, "No progress line and no result lines");
   return [a] { return studyCommand(*a); };
 }

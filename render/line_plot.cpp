@@ -91,6 +91,17 @@ void addPointLabels(const std::vector<PlotSeries>& series, vtkChartXY* chart, vt
   }
 }
 
+int vtkMarker(PlotSeries::Marker marker) {
+  switch (marker) {
+    case PlotSeries::Marker::kCircle: return vtkPlotPoints::CIRCLE;
+    case PlotSeries::Marker::kDiamond: return vtkPlotPoints::DIAMOND;
+    case PlotSeries::Marker::kSquare: return vtkPlotPoints::SQUARE;
+    case PlotSeries::Marker::kCross: return vtkPlotPoints::CROSS;
+    case PlotSeries::Marker::kPlus: return vtkPlotPoints::PLUS;
+  }
+  return vtkPlotPoints::CIRCLE;
+}
+
 bool anyPointLabels(const std::vector<PlotSeries>& series) {
   for (const PlotSeries& s : series)
     if (!s.point_labels.empty()) return true;
@@ -201,14 +212,14 @@ vtkSmartPointer<vtkImageData> LinePlot::render(int w, int h) const {
       line->SetWidth(s.line_width);
       line->SetLabel(s.name);
       if (auto* pl = vtkPlotLine::SafeDownCast(line))
-        pl->SetMarkerStyle(s.style == PlotSeries::Style::kLineAndPoints ? vtkPlotPoints::CIRCLE
-                                                                         : vtkPlotPoints::NONE);
+        pl->SetMarkerStyle(s.style == PlotSeries::Style::kLineAndPoints ? vtkMarker(s.marker) : vtkPlotPoints::NONE);
     } else {
       vtkPlot* pts = chart->AddPlot(vtkChart::POINTS);
       pts->SetInputData(t, 0, 1);
       pts->SetColor(c.r, c.g, c.b, 255);
       pts->SetLabel(s.name);
-      vtkPlotPoints::SafeDownCast(pts)->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+      vtkPlotPoints::SafeDownCast(pts)->SetMarkerStyle(vtkMarker(s.marker));
+      if (s.marker_size > 0) vtkPlotPoints::SafeDownCast(pts)->SetMarkerSize(s.marker_size);
     }
     if (!s.y_error.empty()) {
       // Error bars: one segment per point, drawn as a line plot of point pairs (no poly-line).

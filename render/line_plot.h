@@ -17,6 +17,7 @@ namespace chipdem::render {
 
 struct PlotSeries {
   enum class Style { kLine, kPoints, kLineAndPoints };
+  enum class Marker { kCircle, kDiamond, kSquare, kCross, kPlus };
   std::string name;
   std::vector<double> x, y;
   std::vector<double> y_error;  // empty, or one half-width per point (drawn as error bars)
@@ -24,6 +25,8 @@ struct PlotSeries {
   std::optional<Rgb8> colour;   // default: the plot's palette, in order
   float line_width = 2.0f;
   std::vector<std::string> point_labels;  // empty, or one text per point, drawn beside it
+  Marker marker = Marker::kCircle;        // of kPoints and kLineAndPoints
+  float marker_size = 0;                  // of kPoints, pixels; 0: VTK's default
 };
 
 // A horizontal band y_low..y_high over x_from..x_to (e.g. mean +- one standard deviation over the

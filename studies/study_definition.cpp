@@ -130,16 +130,6 @@ void checkAxisKeys(const toml::table& axis, const std::string& origin) {
   }
 }
 
-bool sameValue(const SceneValue& a, const SceneValue& b) {
-  const bool a_text = std::holds_alternative<std::string>(a), b_text = std::holds_alternative<std::string>(b);
-  if (a_text || b_text) return a == b;
-  auto number = [](const SceneValue& v) {
-    if (auto* integer = std::get_if<long long>(&v)) return static_cast<double>(*integer);
-    return std::get<double>(v);
-  };
-  return number(a) == number(b);
-}
-
 // `base` or `reference`: a value of the key that must be one of the axis' values.
 std::optional<AxisMark> markedValue(const toml::table& axis, const char* name, const StudyAxis& result,
                                        const std::string& origin) {
@@ -147,7 +137,7 @@ std::optional<AxisMark> markedValue(const toml::table& axis, const char* name, c
   if (!node) return std::nullopt;
   const StudyValue value = checkedNode(*result.key, *node, origin);
   for (std::size_t i = 0; i < result.values.size(); ++i)
-    if (sameValue(result.values[i].value, value.value)) return AxisMark{i, value.where};
+    if (sameSceneValue(result.values[i].value, value.value)) return AxisMark{i, value.where};
   std::string listed;
   for (const StudyValue& v : result.values) listed += (listed.empty() ? "" : ", ") + describeSceneValue(v.value);
   throw StudyError(value.where, std::string(name) + " = " + describeSceneValue(value.value) + " of the axis over " +
@@ -352,6 +342,16 @@ void applyTopLevel(const std::string& key, const toml::node& node, const std::st
 }
 
 }  // namespace
+
+bool sameSceneValue(const SceneValue& a, const SceneValue& b) {
+  const bool a_text = std::holds_alternative<std::string>(a), b_text = std::holds_alternative<std::string>(b);
+  if (a_text || b_text) return a == b;
+  auto number = [](const SceneValue& v) {
+    if (auto* integer = std::get_if<long long>(&v)) return static_cast<double>(*integer);
+    return std::get<double>(v);
+  };
+  return number(a) == number(b);
+}
 
 std::vector<double> expandRange(double start, double stop, double step, const SourceLocation& where) {
   if (!std::isfinite(start) || !std::isfinite(stop) || !std::isfinite(step))

@@ -69,6 +69,9 @@ struct StudyDefinition {
   bool hasAccuracyReference() const;      // some axis names a `reference`
 };
 
+// Whether two values of one key are the same: numbers by value (7 and 7.0), names by text.
+bool sameSceneValue(const SceneValue& a, const SceneValue& b);
+
 // Parses study text; `origin` names it in messages, relative `scene` paths are resolved against
 // `base_dir`. Throws StudyError.
 StudyDefinition parseStudy(std::string_view text, const std::string& origin, const std::string& base_dir);

@@ -64,6 +64,30 @@ render::PlotSeries seriesOf(const std::string& force, const std::string& label, 
   return series;
 }
 
+// The measured points at each row's x, one series per source (in order of first appearance);
+// a point that several cases share at one x is drawn once. Every status: the points are data.
+std::vector<render::PlotSeries> measuredSeries(const StudySummary& s, std::size_t x, bool thrust) {
+  std::vector<render::PlotSeries> series;
+  for (const SummaryRow& row : s.rows) {
+    const double y = thrust ? row.measured_F_t_N_per_mm : row.measured_F_c_N_per_mm;
+    if (!row.has_measured || std::isnan(y) || std::isnan(row.parameter_value[x])) continue;
+    const std::string name = std::string(thrust ? "F_t" : "F_c") + ", " +
+                             (row.measured_source.empty() ? "measured" : row.measured_source);
+    auto it = std::find_if(series.begin(), series.end(), [&](const auto& m) { return m.name == name; });
+    if (it == series.end()) {
+      it = series.insert(series.end(), render::PlotSeries{});
+      it->name = name;
+      it->style = render::PlotSeries::Style::kPoints;
+      it->marker = thrust ? render::PlotSeries::Marker::kSquare : render::PlotSeries::Marker::kDiamond;
+      it->marker_size = 12;
+    }
+    bool drawn = false;
+    for (std::size_t k = 0; k < it->x.size(); ++k) drawn = drawn || (it->x[k] == row.parameter_value[x] && it->y[k] == y);
+    if (!drawn) it->x.push_back(row.parameter_value[x]), it->y.push_back(y);
+  }
+  return series;
+}
+
 std::string titleFor(const std::string& key, ForceComponent which) {
   const std::string forces = which == ForceComponent::kBoth      ? "Cutting and thrust force"
                              : which == ForceComponent::kCutting ? "Cutting force F_c"
@@ -115,6 +139,13 @@ render::LinePlot forceVersusParameter(const StudySummary& s, std::size_t x, Forc
     for (const auto& point : curve.points) lo = std::min(lo, point.first), hi = std::max(hi, point.first);
     if (which != ForceComponent::kThrust) plot.add(seriesOf("F_c", label, curve, false));
     if (which != ForceComponent::kCutting) plot.add(seriesOf("F_t", label, curve, true));
+  }
+  for (bool thrust : {false, true}) {
+    if (which == (thrust ? ForceComponent::kCutting : ForceComponent::kThrust)) continue;
+    for (render::PlotSeries& measured : measuredSeries(s, x, thrust)) {
+      for (double v : measured.x) lo = std::min(lo, v), hi = std::max(hi, v);
+      plot.add(std::move(measured));
+    }
   }
   // A margin so the error bars of the first and last points are not drawn on the frame.
   if (hi > lo) plot.setXRange(lo - 0.04 * (hi - lo), hi + 0.04 * (hi - lo));

@@ -1,7 +1,8 @@
 #pragma once
 // DIR/plots/: steady-state F_c and F_t (N/mm, std as error bars) against each swept numeric key
 // that takes more than one value (fibre orientation, rake angle, depth of cut, or any other),
-// one curve per combination of the other swept keys. Only completed cases are plotted.
+// one curve per combination of the other swept keys. Only completed cases are plotted; the
+// measured points the rows carry (--measured) are drawn beside them as markers, a series per source.
 #include <string>
 #include <vector>
 

@@ -4,11 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <ostream>
+#include <utility>
 
 namespace chipdem::studies {
 
-StudyProgress::StudyProgress(std::ostream* terminal, int total, int already_done, int parallel)
-    : terminal_(terminal), total_(total), done_(already_done), parallel_(std::max(1, parallel)) {}
+StudyProgress::StudyProgress(std::ostream* terminal, int total, int already_done, int parallel, std::string label)
+    : terminal_(terminal), label_(std::move(label)), total_(total), done_(already_done), parallel_(std::max(1, parallel)) {}
 
 void StudyProgress::started() { ++running_; }
 
@@ -39,7 +40,7 @@ void StudyProgress::draw() {
   const auto now = std::chrono::steady_clock::now();
   if (now - last_draw_ < std::chrono::milliseconds(500)) return;
   last_draw_ = now;
-  *terminal_ << "\r\033[Kstudy: " << line() << std::flush;
+  *terminal_ << "\r\033[K" << label_ << ": " << line() << std::flush;
 }
 
 void StudyProgress::finish() {

@@ -9,7 +9,8 @@ namespace chipdem::studies {
 
 class StudyProgress {
  public:
-  StudyProgress(std::ostream* terminal, int total, int already_done, int parallel);
+  // `label` starts the line ("study", "validate").
+  StudyProgress(std::ostream* terminal, int total, int already_done, int parallel, std::string label = "study");
   void started();
   void finished(bool failed, double wall_s);
   void draw();    // redraws the line (at most a few times a second)
@@ -19,6 +20,7 @@ class StudyProgress {
 
  private:
   std::ostream* terminal_;
+  std::string label_;
   int total_, done_, running_ = 0, failed_ = 0, parallel_, finished_here_ = 0;
   double finished_seconds_ = 0;
   std::chrono::steady_clock::time_point last_draw_{};

@@ -15,6 +15,7 @@
 #include "studies/case_launcher.h"
 #include "studies/case_store.h"
 #include "studies/contact_sheet.h"
+#include "studies/measured_comparison.h"
 #include "studies/study_plots.h"
 #include "studies/study_progress.h"
 #include "studies/study_summary.h"
@@ -38,18 +39,6 @@ std::ostream& nullStream() {
   static NullBuffer buffer;
   static std::ostream stream(&buffer);
   return stream;
-}
-
-struct LoadedStudy {
-  StudyDefinition definition;
-  std::vector<StudyCase> cases;
-};
-
-LoadedStudy loadStudy(const std::string& path) {
-  LoadedStudy study;
-  study.definition = loadStudyFile(path);
-  study.cases = expandCases(study.definition);
-  return study;
 }
 
 std::string knownIds(const std::vector<StudyCase>& cases) {
@@ -137,7 +126,8 @@ RunTally runCases(const StudyRunOptions& o, const std::vector<const StudyCase*>&
     jobs.push_back(jobFor(o, *c, parallel, resume));
     by_id[c->id] = c;
   }
-  StudyProgress progress(o.progress ? &io.err : nullptr, static_cast<int>(selected.size()), tally.skipped, parallel);
+  StudyProgress progress(o.progress ? &io.err : nullptr, static_cast<int>(selected.size()), tally.skipped, parallel,
+                         o.command_name);
   LaunchCallbacks callbacks;
   callbacks.before_start = [&](const CaseJob& job) {
     prepareCaseDir(o.out_dir, *by_id.at(job.id), resuming.count(job.id) > 0);
@@ -187,10 +177,10 @@ void reportFailures(const StudySummary& summary, Streams io) {
   }
 }
 
-StudyExit writeResults(const StudyRunOptions& o, const LoadedStudy& study, Streams io) {
+StudyExit writeResults(const StudyRunOptions& o, const PreparedStudy& study, Streams io) {
   for (const std::string& stale : staleCaseDirs(o.out_dir, study.cases))
-    io.err << "chipdem study: note: " << caseDir(o.out_dir, stale) << " is not a case of this study (left alone)\n";
-  const StudySummary summary = collectSummary(o.out_dir, study.definition.name, parameterKeys(study.definition), study.cases);
+    io.err << "chipdem " << o.command_name << ": note: " << caseDir(o.out_dir, stale) << " is not a case of this study (left alone)\n";
+  const StudySummary summary = summarizeStudy(study, o.out_dir);
   writeSummaryCsv(summary, (fs::path(o.out_dir) / "summary.csv").string());
   writeSummaryH5(summary, (fs::path(o.out_dir) / "summary.h5").string());
   const std::string plots = (fs::path(o.out_dir) / "plots").string();
@@ -206,12 +196,12 @@ StudyExit writeResults(const StudyRunOptions& o, const LoadedStudy& study, Strea
          << " cases completed; wrote " << (fs::path(o.out_dir) / "summary.csv").string() << ", summary.h5, plots/"
          << (accuracy ? ", accuracy.csv, accuracy.md" : "") << (o.render ? ", contact_sheet.png" : "") << "\n";
   if (completed == summary.rows.size()) return StudyExit::kOk;
-  io.err << "chipdem study: " << summary.rows.size() - completed << " case(s) did not complete:\n";
+  io.err << "chipdem " << o.command_name << ": " << summary.rows.size() - completed << " case(s) did not complete:\n";
   reportFailures(summary, io);
   return StudyExit::kCasesFailed;
 }
 
-std::vector<const StudyCase*> selectCases(const StudyRunOptions& o, const LoadedStudy& study) {
+std::vector<const StudyCase*> selectCases(const StudyRunOptions& o, const PreparedStudy& study) {
   std::vector<const StudyCase*> selected;
   if (!o.only_case.empty()) {
     const StudyCase* c = findCase(study.cases, o.only_case);
@@ -237,10 +227,12 @@ StudyExit reportOneCase(const StudyRunOptions& o, const StudyCase& c, const RunT
   return after.state == CaseState::kCompleted ? StudyExit::kOk : StudyExit::kCasesFailed;
 }
 
-StudyExit runChecked(const StudyRunOptions& o, Streams io) {
+void checkOptions(const StudyRunOptions& o) {
   if (o.out_dir.empty()) throw StudyError("--out DIR is required (the study's output folder)");
   if (o.collect && !o.only_case.empty()) throw StudyError("--collect and --case exclude each other");
-  const LoadedStudy study = loadStudy(o.study_file);
+}
+
+StudyExit runChecked(const StudyRunOptions& o, const PreparedStudy& study, Streams io) {
   const std::vector<const StudyCase*> selected = selectCases(o, study);
   const auto found = inspectAll(o.out_dir, selected);
   prepareOutDir(o);
@@ -249,17 +241,36 @@ StudyExit runChecked(const StudyRunOptions& o, Streams io) {
   const RunTally tally = runCases(o, selected, found, io);
   if (!o.only_case.empty()) return reportOneCase(o, *selected.front(), tally, io);
   if (tally.interrupted) {
-    io.err << "chipdem study: interrupted; run the same command again to resume\n";
+    io.err << "chipdem " << o.command_name << ": interrupted; run the same command again to resume\n";
     return StudyExit::kInterrupted;
   }
   return writeResults(o, study, io);
+}
+
+// Runs `body` with the streams, turning what it throws into the exit it means.
+template <typename Body>
+StudyExit guarded(const StudyRunOptions& o, Body body) {
+  Streams io{o.out ? *o.out : nullStream(), o.err ? *o.err : nullStream()};
+  const std::string prefix = "chipdem " + o.command_name + ": ";
+  try {
+    return body(io);
+  } catch (const StudyError& error) {
+    io.err << prefix << error.what() << "\n";
+    return StudyExit::kBadInput;
+  } catch (const h5::IoError& error) {
+    io.err << prefix << error.what() << "\n";
+    return StudyExit::kIoError;
+  } catch (const std::exception& error) {  // a plot or the sheet could not be written
+    io.err << prefix << error.what() << "\n";
+    return StudyExit::kIoError;
+  }
 }
 
 }  // namespace
 
 StudyExit listStudyCases(const std::string& study_file, std::ostream& out, std::ostream& err) {
   try {
-    for (const StudyCase& c : loadStudy(study_file).cases) out << c.id << "\n";
+    for (const StudyCase& c : expandCases(loadStudyFile(study_file))) out << c.id << "\n";
     return StudyExit::kOk;
   } catch (const StudyError& error) {
     err << "chipdem study: " << error.what() << "\n";
@@ -267,20 +278,32 @@ StudyExit listStudyCases(const std::string& study_file, std::ostream& out, std::
   }
 }
 
+PreparedStudy prepareStudy(StudyDefinition definition, const std::string& measured_file) {
+  PreparedStudy study;
+  study.definition = std::move(definition);
+  study.cases = expandCases(study.definition);
+  if (!measured_file.empty()) study.measured = loadMeasuredCsv(measured_file, study.definition, study.cases);
+  return study;
+}
+
+StudySummary summarizeStudy(const PreparedStudy& study, const std::string& out_dir) {
+  StudySummary summary = collectSummary(out_dir, study.definition.name, parameterKeys(study.definition), study.cases);
+  if (study.measured) attachMeasured(summary, *study.measured, study.cases);
+  return summary;
+}
+
 StudyExit runStudy(const StudyRunOptions& options) {
-  Streams io{options.out ? *options.out : nullStream(), options.err ? *options.err : nullStream()};
-  try {
-    return runChecked(options, io);
-  } catch (const StudyError& error) {
-    io.err << "chipdem study: " << error.what() << "\n";
-    return StudyExit::kBadInput;
-  } catch (const h5::IoError& error) {
-    io.err << "chipdem study: " << error.what() << "\n";
-    return StudyExit::kIoError;
-  } catch (const std::exception& error) {  // a plot or the sheet could not be written
-    io.err << "chipdem study: " << error.what() << "\n";
-    return StudyExit::kIoError;
-  }
+  return guarded(options, [&](Streams io) {
+    checkOptions(options);
+    return runChecked(options, prepareStudy(loadStudyFile(options.study_file), options.measured_file), io);
+  });
+}
+
+StudyExit runPreparedStudy(const PreparedStudy& study, const StudyRunOptions& options) {
+  return guarded(options, [&](Streams io) {
+    checkOptions(options);
+    return runChecked(options, study, io);
+  });
 }
 
 }  // namespace chipdem::studies

@@ -4,7 +4,13 @@
 // summary, plots and contact sheet.
 #include <atomic>
 #include <iosfwd>
+#include <optional>
 #include <string>
+#include <vector>
+
+#include "studies/measured_data.h"
+#include "studies/study_cases.h"
+#include "studies/study_summary.h"
 
 namespace chipdem::studies {
 
@@ -24,14 +30,32 @@ struct StudyRunOptions {
   std::string only_case;        // --case ID: run that case only (no summary)
   bool collect = false;         // --collect: no runs, the summary from what is on disk
   bool retry_failed = false;    // rerun failed cases too (default: keep their recorded failure)
+  std::string measured_file;    // --measured FILE.csv: measured forces beside the simulated ones
   std::string executable;       // the chipdem program that runs a case (`chipdem run ...`)
   bool progress = false;        // a live progress line on `err`
+  std::string command_name = "study";  // names the progress line and the messages
   const std::atomic<bool>* stop = nullptr;
   std::ostream* out = nullptr;  // result lines (null: quiet)
   std::ostream* err = nullptr;  // problems (null: quiet)
 };
 
+// A study ready to run: its definition, every case loaded, the measured points checked.
+struct PreparedStudy {
+  StudyDefinition definition;
+  std::vector<StudyCase> cases;
+  std::optional<MeasuredData> measured;
+};
+
+// Expands the cases and reads the measured file (when named). Throws StudyError.
+PreparedStudy prepareStudy(StudyDefinition definition, const std::string& measured_file);
+
+// The summary from the case folders on disk, with the measured points beside it.
+StudySummary summarizeStudy(const PreparedStudy& study, const std::string& out_dir);
+
 StudyExit listStudyCases(const std::string& study_file, std::ostream& out, std::ostream& err);
+// Loads options.study_file (and options.measured_file) and runs it.
 StudyExit runStudy(const StudyRunOptions& options);
+// Runs a study prepared by the caller (options.study_file is not read).
+StudyExit runPreparedStudy(const PreparedStudy& study, const StudyRunOptions& options);
 
 }  // namespace chipdem::studies

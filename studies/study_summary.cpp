@@ -61,6 +61,14 @@ void readRun(const std::string& path, const SceneSpec& scene, SummaryRow& row) {
 
 }  // namespace
 
+double SummaryRow::F_c_minus_measured_N_per_mm() const {
+  return status == "completed" ? mean_F_c_N_per_mm - measured_F_c_N_per_mm : std::nan("");
+}
+
+double SummaryRow::F_t_minus_measured_N_per_mm() const {
+  return status == "completed" ? mean_F_t_N_per_mm - measured_F_t_N_per_mm : std::nan("");
+}
+
 std::size_t StudySummary::countWithStatus(const std::string& status) const {
   std::size_t n = 0;
   for (const SummaryRow& row : rows) n += row.status == status;

@@ -1,6 +1,7 @@
 #pragma once
 // One summary row per case, read from each case's run.h5 (or its recorded failure), and the
 // summary as DIR/summary.csv and DIR/summary.h5.
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -31,12 +32,23 @@ struct SummaryRow {
                                            // the rest); 0 in runs written before it existed
   double wall_time_s = 0, particle_steps_per_s = 0, energy_balance_error = 0;
   double cpu_time_s = 0;  // of the case processes (cpu_time_s.txt); NaN when not recorded
+  // The measured point the case is compared with (--measured, studies/measured_data.h); NaN for
+  // a force it does not give, has_measured false when no point matches.
+  bool has_measured = false;
+  double measured_F_c_N_per_mm = std::nan(""), measured_F_t_N_per_mm = std::nan("");
+  std::string measured_source;
+
+  // Simulated minus measured steady-state mean; NaN when the case did not complete or no
+  // measured value matches.
+  double F_c_minus_measured_N_per_mm() const;
+  double F_t_minus_measured_N_per_mm() const;
 };
 
 struct StudySummary {
   std::string study_name;
   std::vector<std::string> parameter_keys;  // swept keys, in axis order
   std::vector<SummaryRow> rows;             // one per case, in case order
+  bool compared_with_measured = false;      // --measured given: the difference columns are written
 
   std::size_t countWithStatus(const std::string& status) const;
 };

@@ -16,6 +16,7 @@ struct SummaryColumn {
   std::vector<std::string> text;
   std::vector<double> real;
   std::vector<std::int64_t> integer;
+  bool nan_as_empty = false;  // a NaN real is written as an empty cell ("no value")
 
   // The value of row r as CSV text (reals in shortest round-trip form).
   std::string cell(std::size_t r) const;

@@ -21,6 +21,14 @@ SummaryColumn realColumn(const StudySummary& s, const std::string& name, double 
   return column;
 }
 
+// Simulated minus measured: empty where no measured point matches or the case did not complete.
+SummaryColumn measuredDifferenceColumn(const StudySummary& s, const std::string& name, double (Row::*difference)() const) {
+  SummaryColumn column{name, SummaryColumn::Kind::kReal, {}, {}, {}};
+  column.nan_as_empty = true;
+  for (const Row& row : s.rows) column.real.push_back((row.*difference)());
+  return column;
+}
+
 SummaryColumn integerColumn(const StudySummary& s, const std::string& name, std::int64_t Row::*field) {
   SummaryColumn column{name, SummaryColumn::Kind::kInteger, {}, {}, {}};
   for (const Row& row : s.rows) column.integer.push_back(row.*field);
@@ -104,7 +112,7 @@ void commit(const std::string& path) {
 std::string SummaryColumn::cell(std::size_t r) const {
   switch (kind) {
     case Kind::kText: return csvField(text[r]);
-    case Kind::kReal: return formatShortest(real[r]);
+    case Kind::kReal: return nan_as_empty && std::isnan(real[r]) ? "" : formatShortest(real[r]);
     case Kind::kInteger: return std::to_string(integer[r]);
   }
   return "";
@@ -121,6 +129,10 @@ std::vector<SummaryColumn> summaryTable(const StudySummary& s) {
   t.push_back(realColumn(s, "F_t_std_N_per_mm", &Row::std_F_t_N_per_mm));
   t.push_back(realColumn(s, "F_c_sem_N_per_mm", &Row::sem_F_c_N_per_mm));
   t.push_back(realColumn(s, "F_t_sem_N_per_mm", &Row::sem_F_t_N_per_mm));
+  if (s.compared_with_measured) {
+    t.push_back(measuredDifferenceColumn(s, "F_c_minus_measured_N_per_mm", &Row::F_c_minus_measured_N_per_mm));
+    t.push_back(measuredDifferenceColumn(s, "F_t_minus_measured_N_per_mm", &Row::F_t_minus_measured_N_per_mm));
+  }
   t.push_back(integerColumn(s, "bonds_broken", &Row::bonds_broken));
   t.push_back(integerColumn(s, "bonds_broken_fibre", &Row::bonds_broken_fibre));
   t.push_back(integerColumn(s, "bonds_broken_matrix", &Row::bonds_broken_matrix));

@@ -54,17 +54,12 @@ TEST(StudyAlso, TheValidationSetHasSixCases) {
                                            "theta135_default", "theta045_fine", "theta090_fine"}));
 }
 
-struct AlsoError {
-  const char* what;
-  std::string text;
-  std::vector<const char*> expected;
-};
+using AlsoError = testing_support::ErrorCase;
 
 class StudyAlsoErrors : public ::testing::TestWithParam<AlsoError> {};
 
 TEST_P(StudyAlsoErrors, NameFileLineKeyAndWhatIsValid) {
-  const std::string message = errorOf(GetParam().text);
-  for (const char* part : GetParam().expected) EXPECT_NE(message.find(part), std::string::npos) << message;
+  testing_support::expectParts(errorOf(GetParam().text), GetParam().expected);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -83,7 +78,7 @@ INSTANTIATE_TEST_SUITE_P(
                   {"study.toml:8:1", "needs combine = \"grid\""}},
         AlsoError{"repeats_a_case", kThetaAndPreset + "[[also]]\npreset = \"preview\"\n",
                   {"two cases have the id theta000_preview"}}),
-    [](const ::testing::TestParamInfo<AlsoError>& info) { return std::string(info.param.what); });
+    testing_support::errorCaseName);
 
 }  // namespace
 }  // namespace chipdem::studies

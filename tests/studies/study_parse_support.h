@@ -29,4 +29,17 @@ inline std::string errorOf(const std::string& text) {
   return "";
 }
 
+// One error path of a parameterised test: an input and the parts its message must hold.
+struct ErrorCase {
+  const char* what;
+  std::string text;
+  std::vector<const char*> expected;  // substrings of the message
+};
+
+inline std::string errorCaseName(const ::testing::TestParamInfo<ErrorCase>& info) { return info.param.what; }
+
+inline void expectParts(const std::string& message, const std::vector<const char*>& parts) {
+  for (const char* part : parts) EXPECT_NE(message.find(part), std::string::npos) << message;
+}
+
 }  // namespace chipdem::studies::testing_support

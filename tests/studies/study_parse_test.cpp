@@ -98,18 +98,11 @@ TEST(StudyCaseId, FormatsNamedAndOtherKeys) {
   EXPECT_EQ(caseId({}), "base");
 }
 
-struct ErrorCase {
-  const char* what;
-  std::string text;
-  std::vector<const char*> expected;  // substrings of the message
-};
+using testing_support::ErrorCase;
 
 class StudyErrors : public ::testing::TestWithParam<ErrorCase> {};
 
-TEST_P(StudyErrors, NameFileLineKeyAndWhatIsValid) {
-  const std::string message = errorOf(GetParam().text);
-  for (const char* part : GetParam().expected) EXPECT_NE(message.find(part), std::string::npos) << message;
-}
+TEST_P(StudyErrors, NameFileLineKeyAndWhatIsValid) { testing_support::expectParts(errorOf(GetParam().text), GetParam().expected); }
 
 const std::string kRake = "[[axis]]\nkey = \"tool.rake_angle_deg\"\n";
 const std::string kOne = "combine = \"one-at-a-time\"\n";
@@ -167,7 +160,7 @@ INSTANTIATE_TEST_SUITE_P(
                   {"case rake50", "inconsistent scene", "set at study.toml:5:15", "set at study.toml:2:30"}},
         ErrorCase{"duplicate_ids", "[[axis]]\nkey = \"tool.rake_angle_deg\"\nvalues = [10, 10.0]\n",
                   {"two cases have the id rake10"}}),
-    [](const ::testing::TestParamInfo<ErrorCase>& info) { return std::string(info.param.what); });
+    testing_support::errorCaseName);
 
 
 // `base` and `reference` (combine = "one-at-a-time", accuracy references).
@@ -195,7 +188,7 @@ INSTANTIATE_TEST_SUITE_P(
                   {"study.toml:10:13", "'reference' but no 'base'"}},
         ErrorCase{"misspelt_base", kOne + "[[axis]]\nkey = \"specimen.disc_diameter_um\"\nvalues = [7]\nbsae = 7\n",
                   {"study.toml:5:1", "unknown axis key 'bsae'", "did you mean 'base'"}}),
-    [](const ::testing::TestParamInfo<ErrorCase>& info) { return std::string(info.param.what); });
+    testing_support::errorCaseName);
 
 }  // namespace
 }  // namespace chipdem::studies
