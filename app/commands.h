@@ -16,6 +16,7 @@ CommandAction registerRenderCommand(CLI::App& app);
 CommandAction registerPlotCommand(CLI::App& app);
 CommandAction registerStudyCommand(CLI::App& app);
 CommandAction registerCompareCommand(CLI::App& app);
+CommandAction registerValidateCommand(CLI::App& app);
 #endif
 
 }  // namespace chipdem::app

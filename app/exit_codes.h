@@ -4,6 +4,7 @@ namespace chipdem::app {
 enum ExitCode : int {
   kExitOk = 0,
   kExitDiffers = 1,         // compare: something differs
+  kExitCriteriaFailed = 1,  // validate: a validation criterion fails (the same code as a difference)
   kExitBadInput = 2,        // bad scene, option or input file
   kExitSimulationFailed = 3,// the engine stopped on a diagnostic (NaN, overlap, energy)
   kExitIoError = 4,         // could not write outputs

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   actions["plot"] = registerPlotCommand(app);
   actions["study"] = registerStudyCommand(app);
   actions["compare"] = registerCompareCommand(app);
+  actions["validate"] = registerValidateCommand(app);
 #endif
 
   try {

@@ -1,5 +1,6 @@
 #include "studies/compare_runs.h"
 #include "studies/image_compose.h"
+#include "studies/json_text.h"
 
 #include <vtkImageData.h>
 #include <vtkImageDifference.h>
@@ -261,34 +262,6 @@ std::vector<std::string> studyCaseIds(const fs::path& dir) {
     if (!id.empty()) ids.push_back(id);
   }
   return ids;
-}
-
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
-std::string jsonNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream s;
-  s << std::setprecision(10) << v;
-  return s.str();
 }
 
 }  // namespace

@@ -2,13 +2,13 @@
 
 #include <cmath>
 
+#include "studies/steady_window.h"
+
 namespace chipdem::studies {
 
 double batchMeansStandardError(const std::vector<double>& cut_length, const std::vector<double>& values, double from,
                                double to, int batches) {
-  std::vector<double> window;
-  for (std::size_t k = 0; k < values.size() && k < cut_length.size(); ++k)
-    if (cut_length[k] >= from && cut_length[k] <= to) window.push_back(values[k]);
+  const std::vector<double> window = inWindow(cut_length, values, SteadyWindow{from, to});
   const std::size_t per_batch = batches > 1 ? window.size() / static_cast<std::size_t>(batches) : 0;
   if (per_batch < 2) return std::nan("");
   std::vector<double> means(static_cast<std::size_t>(batches), 0.0);

@@ -42,11 +42,10 @@ std::vector<std::string> validColumns(const StudyDefinition& study) {
 }
 
 std::string columnsHint(const StudyDefinition& study) {
-  std::string keys;
-  for (const StudyAxis& axis : study.axes) keys += axis.key->key + ", ";
-  return "the columns of a measured file are swept keys of the study (" + (keys.empty() ? "none, " : keys) +
-         "any of them), then " + kMeasuredFcColumn + ", " + kMeasuredFtColumn + " and optionally " +
-         kMeasuredSourceColumn;
+  std::vector<std::string> keys;
+  for (const StudyAxis& axis : study.axes) keys.push_back(axis.key->key);
+  return "the columns of a measured file are any of the study's swept keys (" + (keys.empty() ? "none" : listOf(keys)) +
+         "), then " + kMeasuredFcColumn + ", " + kMeasuredFtColumn + " and optionally " + kMeasuredSourceColumn;
 }
 
 [[noreturn]] void throwUnknownColumn(const CsvField& field, const Context& c, int line) {

@@ -343,6 +343,10 @@ void applyTopLevel(const std::string& key, const toml::node& node, const std::st
 
 }  // namespace
 
+StudyValue checkedStudyValue(const KeyDescriptor& key, const SceneValue& value, const SourceLocation& where) {
+  return checkedValue(key, value, where);
+}
+
 bool sameSceneValue(const SceneValue& a, const SceneValue& b) {
   const bool a_text = std::holds_alternative<std::string>(a), b_text = std::holds_alternative<std::string>(b);
   if (a_text || b_text) return a == b;

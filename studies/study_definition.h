@@ -69,6 +69,10 @@ struct StudyDefinition {
   bool hasAccuracyReference() const;      // some axis names a `reference`
 };
 
+// `value` checked against `key` exactly as a scene file's value would be (type, range, allowed
+// names). Throws StudyError naming `where`.
+StudyValue checkedStudyValue(const KeyDescriptor& key, const SceneValue& value, const SourceLocation& where);
+
 // Whether two values of one key are the same: numbers by value (7 and 7.0), names by text.
 bool sameSceneValue(const SceneValue& a, const SceneValue& b);
 

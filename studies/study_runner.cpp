@@ -16,6 +16,7 @@
 #include "studies/case_store.h"
 #include "studies/contact_sheet.h"
 #include "studies/measured_comparison.h"
+#include "studies/null_stream.h"
 #include "studies/study_plots.h"
 #include "studies/study_progress.h"
 #include "studies/study_summary.h"
@@ -26,20 +27,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct NullBuffer : std::streambuf {
-  int overflow(int c) override { return c; }
-};
-
 struct Streams {
   std::ostream& out;
   std::ostream& err;
 };
-
-std::ostream& nullStream() {
-  static NullBuffer buffer;
-  static std::ostream stream(&buffer);
-  return stream;
-}
 
 std::string knownIds(const std::vector<StudyCase>& cases) {
   std::string text;
@@ -250,7 +241,7 @@ StudyExit runChecked(const StudyRunOptions& o, const PreparedStudy& study, Strea
 // Runs `body` with the streams, turning what it throws into the exit it means.
 template <typename Body>
 StudyExit guarded(const StudyRunOptions& o, Body body) {
-  Streams io{o.out ? *o.out : nullStream(), o.err ? *o.err : nullStream()};
+  Streams io{orNullStream(o.out), orNullStream(o.err)};
   const std::string prefix = "chipdem " + o.command_name + ": ";
   try {
     return body(io);

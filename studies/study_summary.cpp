@@ -6,6 +6,7 @@
 
 #include "engine/scene/number_format.h"
 #include "studies/mean_uncertainty.h"
+#include "studies/steady_window.h"
 #include "studies/summary_columns.h"
 
 namespace chipdem::studies {
@@ -43,9 +44,9 @@ void copyRunSummary(const io::RunSummary& s, SummaryRow& row) {
 // The steady window as the engine takes it: cut length from the scene's start fraction to the end.
 void readUncertainty(const io::RunReader& run, const SceneSpec& scene, SummaryRow& row) {
   const io::ForceSeries forces = run.readForces();
-  const double to = scene.cut.cut_length_mm, from = scene.probes.steady_state_start_fraction * to;
-  row.sem_F_c_N_per_mm = batchMeansStandardError(forces.cut_length_mm, forces.F_c_N_per_mm, from, to);
-  row.sem_F_t_N_per_mm = batchMeansStandardError(forces.cut_length_mm, forces.F_t_N_per_mm, from, to);
+  const SteadyWindow window = steadyWindowOf(scene);
+  row.sem_F_c_N_per_mm = batchMeansStandardError(forces.cut_length_mm, forces.F_c_N_per_mm, window.from_mm, window.to_mm);
+  row.sem_F_t_N_per_mm = batchMeansStandardError(forces.cut_length_mm, forces.F_t_N_per_mm, window.from_mm, window.to_mm);
 }
 
 void readRun(const std::string& path, const SceneSpec& scene, SummaryRow& row) {

@@ -13,6 +13,7 @@
 
 #include "studies/compare_runs.h"
 #include "studies/study_runner.h"
+#include "tests/studies/study_test_support.h"
 
 namespace chipdem::studies {
 namespace {
@@ -22,12 +23,7 @@ namespace fs = std::filesystem;
 // One folder per test process: ctest runs each test in its own process, possibly in parallel.
 const fs::path kRoot = fs::path(CHIPDEM_STUDY_TEST_OUT) / ("compare_" + std::to_string(::getpid()));
 
-std::string readText(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using testing_support::readText;
 
 class Compare : public ::testing::Test {
  protected:

@@ -10,7 +10,7 @@
 #include "studies/measured_data.h"
 #include "studies/study_plots.h"
 #include "studies/summary_columns.h"
-#include "tests/studies/study_parse_support.h"
+#include "tests/studies/study_test_support.h"
 
 namespace chipdem::studies {
 namespace {

@@ -7,7 +7,7 @@
 #include "studies/case_id.h"
 #include "studies/study_cases.h"
 #include "studies/study_definition.h"
-#include "tests/studies/study_parse_support.h"
+#include "tests/studies/study_test_support.h"
 
 namespace chipdem::studies {
 namespace {

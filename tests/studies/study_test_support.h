@@ -1,7 +1,10 @@
 #pragma once
-// Helpers of the study-file tests: parse a study text, its case ids, the error it gives.
+// Helpers of the study tests: parse a study text, its case ids, the error it gives; a file's text.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,6 +30,13 @@ inline std::string errorOf(const std::string& text) {
   }
   ADD_FAILURE() << "no error for:\n" << text;
   return "";
+}
+
+inline std::string readText(const std::filesystem::path& path) {
+  std::ifstream file(path);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
 }
 
 // One error path of a parameterised test: an input and the parts its message must hold.
