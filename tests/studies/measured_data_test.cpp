@@ -46,14 +46,14 @@ TEST(MeasuredData, ReadsPointsWithQuotesCommentsAndEmptyForces) {
       "# measured at rake 10 deg\n"
       "specimen.fibre_orientation_deg, F_c_N_per_mm, F_t_N_per_mm, source\n"
       "\n"
-      "45.0, 12.5, 6, \"An et al., 2025\"\n"
-      "90, 30,, An 2025\r\n");
+      "45.0, 12.5, 6, \"Lab A, 2024\"\n"
+      "90, 30,, Lab B\r\n");
   ASSERT_EQ(m.points.size(), 2u);
   EXPECT_EQ(m.points[0].line, 4);
   EXPECT_EQ(m.points[0].F_c_N_per_mm, 12.5);
-  EXPECT_EQ(m.points[0].source, "An et al., 2025");
+  EXPECT_EQ(m.points[0].source, "Lab A, 2024");
   EXPECT_TRUE(std::isnan(m.points[1].F_t_N_per_mm));
-  EXPECT_EQ(m.points[1].source, "An 2025");
+  EXPECT_EQ(m.points[1].source, "Lab B");
   ASSERT_EQ(m.points[0].keys.size(), 2u);
   EXPECT_FALSE(m.points[0].keys[1].has_value());  // no preset column: every preset
 }

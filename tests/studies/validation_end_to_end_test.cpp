@@ -81,7 +81,7 @@ TEST(ValidationEndToEnd, PreviewShortCutReportsEveryCaseAndCriterionFromTheRuns)
   fs::remove_all(out);
   fs::create_directories(out);
   const std::string measured = out + "/measured.csv";
-  std::ofstream(measured) << "specimen.fibre_orientation_deg,F_c_N_per_mm,F_t_N_per_mm,source\n90,40,15,An et al. 2025\n";
+  std::ofstream(measured) << "specimen.fibre_orientation_deg,F_c_N_per_mm,F_t_N_per_mm,source\n90,40,15,test values\n";
   std::ostringstream err;
   ValidationRunOptions o = previewOptions(out + "/v", &err);
   o.measured_file = measured;
