@@ -88,6 +88,18 @@ std::vector<render::PlotSeries> measuredSeries(const StudySummary& s, std::size_
   return series;
 }
 
+// The y range of every series and error bar, widened by 5 % on each side.
+void withForceMargin(render::LinePlot& plot) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const render::PlotSeries& series : plot.series())
+    for (std::size_t k = 0; k < series.y.size(); ++k) {
+      const double e = k < series.y_error.size() ? series.y_error[k] : 0;
+      lo = std::min(lo, series.y[k] - e), hi = std::max(hi, series.y[k] + e);
+    }
+  const double margin = hi > lo ? 0.05 * (hi - lo) : 1;
+  if (std::isfinite(lo) && std::isfinite(hi)) plot.setYRange(lo - margin, hi + margin);
+}
+
 std::string titleFor(const std::string& key, ForceComponent which) {
   const std::string forces = which == ForceComponent::kBoth      ? "Cutting and thrust force"
                              : which == ForceComponent::kCutting ? "Cutting force F_c"
@@ -140,15 +152,18 @@ render::LinePlot forceVersusParameter(const StudySummary& s, std::size_t x, Forc
     if (which != ForceComponent::kThrust) plot.add(seriesOf("F_c", label, curve, false));
     if (which != ForceComponent::kCutting) plot.add(seriesOf("F_t", label, curve, true));
   }
+  bool any_measured = false;
   for (bool thrust : {false, true}) {
     if (which == (thrust ? ForceComponent::kCutting : ForceComponent::kThrust)) continue;
     for (render::PlotSeries& measured : measuredSeries(s, x, thrust)) {
       for (double v : measured.x) lo = std::min(lo, v), hi = std::max(hi, v);
       plot.add(std::move(measured));
+      any_measured = true;
     }
   }
   // A margin so the error bars of the first and last points are not drawn on the frame.
   if (hi > lo) plot.setXRange(lo - 0.04 * (hi - lo), hi + 0.04 * (hi - lo));
+  if (any_measured) withForceMargin(plot);  // markers are large: one at the extreme would be cut in half
   return plot;
 }
 

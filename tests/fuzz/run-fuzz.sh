@@ -36,4 +36,4 @@ run() {  # NAME CORPUS SEEDS...
 build fuzz_scene
 build fuzz_study "$root"/studies/study_definition.cpp $(ls "$root"/studies/study_error.cpp 2>/dev/null)
 run fuzz_scene scene "$root/share/scenes/default.toml"
-run fuzz_study study
+run fuzz_study study "$root/share/studies/validation.toml"  # a seed with [[also]]
