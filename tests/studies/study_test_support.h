@@ -47,6 +47,8 @@ struct ErrorCase {
 };
 
 inline std::string errorCaseName(const ::testing::TestParamInfo<ErrorCase>& info) { return info.param.what; }
+// gtest prints the parameter in the test's listing: its name, not its bytes.
+inline void PrintTo(const ErrorCase& c, std::ostream* os) { *os << c.what; }
 
 inline void expectParts(const std::string& message, const std::vector<const char*>& parts) {
   for (const char* part : parts) EXPECT_NE(message.find(part), std::string::npos) << message;

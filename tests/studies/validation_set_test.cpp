@@ -80,6 +80,8 @@ struct OptionError {
   std::vector<const char*> expected;
 };
 
+void PrintTo(const OptionError& e, std::ostream* os) { *os << e.what; }
+
 class ValidationSetErrors : public ::testing::TestWithParam<OptionError> {};
 
 TEST_P(ValidationSetErrors, NameTheOptionAndWhatIsValid) {
