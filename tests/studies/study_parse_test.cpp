@@ -7,28 +7,14 @@
 #include "studies/case_id.h"
 #include "studies/study_cases.h"
 #include "studies/study_definition.h"
+#include "tests/studies/study_test_support.h"
 
 namespace chipdem::studies {
 namespace {
 
-StudyDefinition parse(const std::string& text) { return parseStudy(text, "study.toml", CHIPDEM_SOURCE_DIR); }
-
-std::vector<std::string> idsOf(const std::string& text) {
-  std::vector<std::string> ids;
-  for (const StudyCase& c : expandCases(parse(text))) ids.push_back(c.id);
-  return ids;
-}
-
-// The message of the StudyError that parsing (and loading every case) throws.
-std::string errorOf(const std::string& text) {
-  try {
-    expandCases(parse(text));
-  } catch (const StudyError& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "no error for:\n" << text;
-  return "";
-}
+using testing_support::errorOf;
+using testing_support::idsOf;
+using testing_support::parse;
 
 double number(const SceneValue& v) {
   return std::holds_alternative<double>(v) ? std::get<double>(v) : static_cast<double>(std::get<long long>(v));
@@ -112,18 +98,11 @@ TEST(StudyCaseId, FormatsNamedAndOtherKeys) {
   EXPECT_EQ(caseId({}), "base");
 }
 
-struct ErrorCase {
-  const char* what;
-  std::string text;
-  std::vector<const char*> expected;  // substrings of the message
-};
+using testing_support::ErrorCase;
 
 class StudyErrors : public ::testing::TestWithParam<ErrorCase> {};
 
-TEST_P(StudyErrors, NameFileLineKeyAndWhatIsValid) {
-  const std::string message = errorOf(GetParam().text);
-  for (const char* part : GetParam().expected) EXPECT_NE(message.find(part), std::string::npos) << message;
-}
+TEST_P(StudyErrors, NameFileLineKeyAndWhatIsValid) { testing_support::expectParts(errorOf(GetParam().text), GetParam().expected); }
 
 const std::string kRake = "[[axis]]\nkey = \"tool.rake_angle_deg\"\n";
 const std::string kOne = "combine = \"one-at-a-time\"\n";
@@ -181,7 +160,7 @@ INSTANTIATE_TEST_SUITE_P(
                   {"case rake50", "inconsistent scene", "set at study.toml:5:15", "set at study.toml:2:30"}},
         ErrorCase{"duplicate_ids", "[[axis]]\nkey = \"tool.rake_angle_deg\"\nvalues = [10, 10.0]\n",
                   {"two cases have the id rake10"}}),
-    [](const ::testing::TestParamInfo<ErrorCase>& info) { return std::string(info.param.what); });
+    testing_support::errorCaseName);
 
 
 // `base` and `reference` (combine = "one-at-a-time", accuracy references).
@@ -209,7 +188,7 @@ INSTANTIATE_TEST_SUITE_P(
                   {"study.toml:10:13", "'reference' but no 'base'"}},
         ErrorCase{"misspelt_base", kOne + "[[axis]]\nkey = \"specimen.disc_diameter_um\"\nvalues = [7]\nbsae = 7\n",
                   {"study.toml:5:1", "unknown axis key 'bsae'", "did you mean 'base'"}}),
-    [](const ::testing::TestParamInfo<ErrorCase>& info) { return std::string(info.param.what); });
+    testing_support::errorCaseName);
 
 }  // namespace
 }  // namespace chipdem::studies
