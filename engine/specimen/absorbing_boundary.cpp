@@ -19,8 +19,8 @@ void addAbsorbingSide(World& w, const BoundarySide& side, double spring_distance
     const std::int32_t i = side.discs[q];
     const BeamSection& s = w.bonds.sections[static_cast<int>(side.types[q])];
     const double length = 2 * p.radius[i];  // the lattice spacing
-    const double k = s.youngs_modulus * s.area() / length;  // axial; transverse with the ends held:
-    const double kt = 12 * s.youngs_modulus * s.secondMoment() / (length * length * length);
+    const double k = s.youngs_modulus * s.area() / length;  // axial
+    const double kt = 12 * s.youngs_modulus * s.secondMoment() / (length * length * length);  // ends held
     const Sym2 za = along(side.directions[q], std::sqrt(k * p.mass[i]));
     const Sym2 zt = along(perp(side.directions[q]), std::sqrt(kt * p.mass[i]));
     w.boundary.add(i, p.x[i], p.y[i], Sym2{za.xx + zt.xx, za.xy + zt.xy, za.yy + zt.yy},

@@ -1,16 +1,15 @@
 #pragma once
 // Absorbing sides of a lattice workpiece, after Lysmer and Kuhlemeyer. Each bond that a side
 // cuts (a lattice neighbour missing across it) is replaced by the semi-infinite chain of such
-// bonds it belonged to: along the bond, a dashpot sqrt(k m), the chain's impedance (k = EA/L of
-// the bond's type, m the disc's mass), so a wave leaves as if the chain went on, and a spring
-// k L / R, the chain's static stiffness over the distance R to the load, so the side carries the
-// static load the clamp would while reflecting only waves longer than about 8 pi R. Being the
-// bond's own, the match holds per row of a layered lattice (a fibre row's end needs a dashpot
-// some sevenfold stiffer than a matrix row's) and on ragged sides. Shear reaches the side
-// through the inclined bonds' axial parts: with the discs free to turn, a beam's bending carries
-// no long-wave shear. On a uniform lattice of such bonds the dashpots are 1.22 times the
-// continuum's P impedance and 0.71 times its S impedance: about 1 % and 3 % of a plane wave's
-// energy come back (tests/physics/test_absorbing_boundary.cpp measures it on the material).
+// bonds it belonged to: a dashpot sqrt(k m), the chain's impedance, along the bond for its axial
+// stiffness k = EA/L and across it for its transverse stiffness 12EI/L^3 (m the disc's mass), so
+// a wave leaves as if the chain went on; and a spring k L / R along it, the chain's static
+// stiffness over the distance R to the load, so the side carries the static load the clamp
+// would while reflecting only waves longer than about 8 pi R. Being the bond's own, the match
+// holds per row of a layered lattice (a fibre row's end needs a dashpot some sevenfold stiffer
+// than a matrix row's) and on ragged sides. A shear wave running along the fibres into a side is
+// carried by the fibre rows' bending, which these dashpots do not match (most of it comes back);
+// tests/physics/test_absorbing_boundary.cpp measures the rest.
 #include <cstdint>
 #include <vector>
 
