@@ -31,7 +31,8 @@ ValidationRunOptions previewOptions(const std::string& out, std::ostream* err) {
   ValidationRunOptions o;
   o.set.preset = "preview";
   o.set.reference_preset = "default";
-  o.set.overrides = {"cut.cut_length_mm=0.05"};
+  // A short cut on a smaller domain (the set's absorbing sides stay): the plumbing, not the physics.
+  o.set.overrides = {"cut.cut_length_mm=0.05", "specimen.margin_below_cut_mm=0.1", "specimen.margin_ahead_mm=0.05"};
   o.out_dir = out;
   o.jobs = 2;
   o.executable = CHIPDEM_EXECUTABLE;

@@ -45,6 +45,8 @@ TEST(ValidationSet, TheBuiltInSetAtItsPresets) {
   for (const StudyCase& c : cases) {
     EXPECT_EQ(c.scene.tool.rake_angle_deg, 10);
     EXPECT_EQ(c.scene.cut.depth_of_cut_mm, 0.1);
+    EXPECT_EQ(c.scene.specimen.margin_below_cut_mm, 0.2);
+    EXPECT_EQ(c.scene.specimen.bottom_boundary, "absorbing");
   }
   EXPECT_EQ(cases[0].scene.specimen.disc_diameter_um, 7);
   EXPECT_EQ(cases[5].scene.specimen.disc_diameter_um, 3.5);
@@ -70,7 +72,8 @@ TEST(ValidationSet, SetChangesEveryCase) {
     EXPECT_EQ(c.scene.cut.cut_length_mm, 0.05);
     EXPECT_EQ(c.scene.cut.depth_of_cut_mm, 0.06);  // replaces the set's own value
   }
-  EXPECT_EQ(set.study.overrides.size(), 3u);  // rake, depth, length: each key once
+  // The set's six (rake, depth, two margins, two sides) and the length: each key once.
+  EXPECT_EQ(set.study.overrides.size(), 7u);
 }
 
 
