@@ -1,12 +1,7 @@
 // `chipdem run [SCENE.toml] [--set key=value]... [--preset NAME] --out DIR`
-#include <fcntl.h>
-#include <sys/file.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -15,10 +10,11 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
-#include <omp.h>
+#include "app/option_checks.h"
 #include "app/signal_flag.h"
 #include "engine/io/checkpoint.h"
 #include "engine/io/hdf5_handles.h"
+#include "engine/io/run_folder_lock.h"
 #include "engine/laws/registry.h"
 #include "engine/run/cutting_run.h"
 #include "engine/scene/scene_loader.h"
@@ -31,11 +27,14 @@
 namespace chipdem::app {
 namespace {
 
+constexpr long kMaxThreads = 1024;
+
 struct RunArgs {
   std::string scene_file, out_dir, preset, resume_dir;
   std::vector<std::string> sets;
   bool print_scene = false, list_models = false, render = false, quiet = false;
   bool phase_times = false;
+  bool overwrite = false, allow_large = false;
   int threads = 0;
 };
 
@@ -114,96 +113,62 @@ void printSummary(const RunOutcome& o) {
             << "wrote " << o.h5_path << " and " << o.xdmf_path << "\n";
 }
 
-int runCommand(const RunArgs& a) {
-  if (a.list_models) {
-    std::cout << describeLawRegistry();
-    return kExitOk;
-  }
-  const bool resume = !a.resume_dir.empty();
-  std::string out_dir = a.out_dir, scene_source;
-  SceneSources sources = sourcesFrom(a);
-  if (resume) {
-    if (!a.scene_file.empty() || !a.sets.empty() || !a.preset.empty() || a.print_scene) {
-      std::cerr << "chipdem run: --resume takes the scene from the checkpoint; drop SCENE, --set, "
-                   "--preset and --print-scene\n";
-      return kExitBadInput;
-    }
-    if (!out_dir.empty() && std::filesystem::path(out_dir) != std::filesystem::path(a.resume_dir)) {
-      std::cerr << "chipdem run: --resume " << a.resume_dir << " writes into that folder; drop --out\n";
-      return kExitBadInput;
-    }
-    out_dir = a.resume_dir;
-    const std::string path = (std::filesystem::path(out_dir) / "checkpoint.h5").string();
-    try {
-      const CheckpointHeader h = readCheckpointHeader(path);
-      sources = SceneSources{};
-      sources.scene_file = path + " (stored scene)";
-      sources.scene_text = h.resolved_toml;
-      scene_source = h.scene_source;
-    } catch (const CheckpointError& e) {
-      std::cerr << "chipdem run: " << e.what() << "\n";
-      return kExitBadInput;
-    }
-  }
-  SceneSpec scene;
+// One run per folder: a second one would truncate run.h5 and delete the checkpoint of the
+// first. The lock goes with the process (also on kill -9) and its file with the run.
+int lockOutDir(const std::string& dir, std::optional<RunFolderLock>& lock) {
+  long holder = 0;
   try {
-    scene = loadScene(sources);
-  } catch (const SceneError& e) {
+    if (auto acquired = RunFolderLock::tryAcquire(dir, &holder)) lock.emplace(std::move(*acquired));
+  } catch (const std::runtime_error& e) {
     std::cerr << "chipdem run: " << e.what() << "\n";
-    return kExitBadInput;
-  }
-  const std::string resolved = printScene(scene);
-  if (a.print_scene) {
-    std::cout << resolved;
-    return kExitOk;
-  }
-  if (out_dir.empty()) {
-    std::cerr << "chipdem run: --out DIR is required (the folder for run.h5)\n";
-    return kExitBadInput;
-  }
-  if (int rc = prepareOutDir(out_dir); rc != kExitOk) return rc;
-  // One run per folder: a second one would truncate run.h5 and delete the checkpoint of the
-  // first. The lock goes with the process (also on kill -9).
-  const std::string lock_path = (std::filesystem::path(out_dir) / ".chipdem.lock").string();
-  const int lock_fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (lock_fd < 0) {
-    std::cerr << "chipdem run: cannot create " << lock_path << ": " << std::strerror(errno) << "\n";
     return kExitIoError;
   }
-  if (::flock(lock_fd, LOCK_EX | LOCK_NB) != 0) {
-    std::cerr << "chipdem run: another chipdem run is writing to '" << out_dir
-              << "'; wait for it or use another --out\n";
+  if (!lock) {
+    std::cerr << "chipdem run: another chipdem run" << (holder > 0 ? " (pid " + std::to_string(holder) + ")" : "")
+              << " is writing to '" << dir << "'; wait for it or use another --out\n";
     return kExitIoError;
   }
-  if (a.threads > 0) scene.numerics.threads = a.threads;
+  removeOnStopAtOnce(lock->path());
+  return kExitOk;
+}
 
-  RunOptions opt;
-  opt.out_dir = out_dir;
-  opt.scene_source = resume ? scene_source
-                            : a.scene_file.empty() ? "<embedded default>" : a.scene_file;
-  opt.resume = resume;
-  opt.resolved_scene_toml = resolved;
-  opt.show_progress = !a.quiet && isatty(STDERR_FILENO);
-  opt.stop_requested = &installStopSignals();
-  opt.phase_times = a.phase_times;
-  if (!a.quiet) opt.info = [](const std::string& s) { std::cout << s << std::endl; };
-  RunOutcome outcome;
+// A fresh run would delete the checkpoint of an interrupted one: only when asked to.
+int refuseToReplaceResumable(const std::string& dir) {
+  const std::filesystem::path checkpoint = std::filesystem::path(dir) / "checkpoint.h5";
+  if (!std::filesystem::exists(checkpoint)) return kExitOk;
+  std::cerr << "chipdem run: '" << dir << "' holds an interrupted run with its checkpoint (" << checkpoint.string()
+            << "): continue it with chipdem run --resume " << dir
+            << ", or start afresh with --overwrite (deletes the checkpoint and the run's results)\n";
+  return kExitBadInput;
+}
+
+// --resume DIR: the scene stored in DIR's checkpoint, which names the scene's origin.
+int sourcesForResume(const RunArgs& a, SceneSources& sources, std::string& scene_source) {
+  if (!a.scene_file.empty() || !a.sets.empty() || !a.preset.empty() || a.print_scene) {
+    std::cerr << "chipdem run: --resume takes the scene from the checkpoint; drop SCENE, --set, "
+                 "--preset and --print-scene\n";
+    return kExitBadInput;
+  }
+  if (!a.out_dir.empty() && std::filesystem::path(a.out_dir) != std::filesystem::path(a.resume_dir)) {
+    std::cerr << "chipdem run: --resume " << a.resume_dir << " writes into that folder; drop --out\n";
+    return kExitBadInput;
+  }
+  const std::string path = (std::filesystem::path(a.resume_dir) / "checkpoint.h5").string();
   try {
-    outcome = runCut(scene, opt);
+    const CheckpointHeader h = readCheckpointHeader(path);
+    sources = SceneSources{};
+    sources.scene_file = path + " (stored scene)";
+    sources.scene_text = h.resolved_toml;
+    scene_source = h.scene_source;
   } catch (const CheckpointError& e) {
     std::cerr << "chipdem run: " << e.what() << "\n";
     return kExitBadInput;
-  } catch (const h5::IoError& e) {
-    std::cerr << "chipdem run: " << e.what() << "\n";
-    // A file HDF5 failed to write (full disk) may fail to close too, and HDF5's exit handler
-    // then crashes on it: leave without running it (what was flushed stays readable).
-    std::cout.flush();
-    std::cerr.flush();
-    std::_Exit(kExitIoError);
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "chipdem run: " << e.what() << "\n";
-    return kExitBadInput;
   }
+  return kExitOk;
+}
+
+// What is left after the run: phase times, the failure's message, the frames.
+int finishRun(const RunArgs& a, const std::string& out_dir, const RunOutcome& outcome) {
   if (!a.quiet) printSummary(outcome);
   if (a.phase_times) {
     const std::string path = (std::filesystem::path(out_dir) / "phase_times.csv").string();
@@ -229,6 +194,86 @@ int runCommand(const RunArgs& a) {
   return exitCodeFor(outcome.summary.status);
 }
 
+// The run itself, in its locked folder.
+int executeRun(const RunArgs& a, const SceneSpec& scene, const std::string& out_dir, const std::string& resolved,
+               const std::string& scene_source, std::optional<RunFolderLock>& lock) {
+  const bool resume = !a.resume_dir.empty();
+  stopAtOnceOnSignal(resume ? "chipdem run: interrupted before the steps; the checkpoint is unchanged: "
+                              "continue with chipdem run --resume " + out_dir
+                            : "chipdem run: interrupted while preparing the run (before its first step): "
+                              "nothing to resume, run it again");
+  RunOptions opt;
+  opt.out_dir = out_dir;
+  opt.scene_source = resume ? scene_source : a.scene_file.empty() ? "<embedded default>" : a.scene_file;
+  opt.resume = resume;
+  opt.resolved_scene_toml = resolved;
+  opt.show_progress = !a.quiet && isatty(STDERR_FILENO);
+  opt.stop_requested = &installStopSignals();
+  opt.steps_begin = [] { stopAtOnceOnSignal(""); };  // from here on a stop saves a checkpoint
+  if (!a.allow_large) opt.size_limits = RunSizeLimits{};
+  opt.phase_times = a.phase_times;
+  if (!a.quiet) opt.info = [](const std::string& s) { std::cout << s << std::endl; };
+  RunOutcome outcome;
+  try {
+    outcome = runCut(scene, opt);
+  } catch (const CheckpointError& e) {
+    std::cerr << "chipdem run: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const h5::IoError& e) {
+    std::cerr << "chipdem run: " << e.what() << "\n";
+    // A file HDF5 failed to write (full disk) may fail to close too, and HDF5's exit handler
+    // then crashes on it: leave without running it (what was flushed stays readable).
+    lock.reset();
+    std::cout.flush();
+    std::cerr.flush();
+    std::_Exit(kExitIoError);
+  } catch (const std::invalid_argument& e) {  // RunTooLarge among them
+    std::cerr << "chipdem run: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return finishRun(a, out_dir, outcome);
+}
+
+int runCommand(const RunArgs& a) {
+  if (a.list_models) {
+    std::cout << describeLawRegistry();
+    return kExitOk;
+  }
+  installStopSignals();
+  stopAtOnceOnSignal("chipdem run: interrupted before the run began");
+  const bool resume = !a.resume_dir.empty();
+  const std::string out_dir = resume ? a.resume_dir : a.out_dir;
+  std::string scene_source;
+  SceneSources sources = sourcesFrom(a);
+  if (resume) {
+    if (int rc = sourcesForResume(a, sources, scene_source); rc != kExitOk) return rc;
+  }
+  SceneSpec scene;
+  try {
+    scene = loadScene(sources);
+  } catch (const SceneError& e) {
+    std::cerr << "chipdem run: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const std::string resolved = printScene(scene);
+  if (a.print_scene) {
+    std::cout << resolved;
+    return kExitOk;
+  }
+  if (out_dir.empty()) {
+    std::cerr << "chipdem run: --out DIR is required (the folder for run.h5)\n";
+    return kExitBadInput;
+  }
+  if (int rc = prepareOutDir(out_dir); rc != kExitOk) return rc;
+  std::optional<RunFolderLock> lock;
+  if (int rc = lockOutDir(out_dir, lock); rc != kExitOk) return rc;
+  if (!resume && !a.overwrite) {
+    if (int rc = refuseToReplaceResumable(out_dir); rc != kExitOk) return rc;
+  }
+  if (a.threads > 0) scene.numerics.threads = a.threads;
+  return executeRun(a, scene, out_dir, resolved, scene_source, lock);
+}
+
 }  // namespace
 
 CommandAction registerRunCommand(CLI::App& app) {
@@ -241,7 +286,12 @@ CommandAction registerRunCommand(CLI::App& app) {
                   "Continue the run in DIR from DIR/checkpoint.h5 (written periodically and on Ctrl-C)");
   run->add_option("--set", args->sets, "Override a scene key: key=value (repeatable)");
   run->add_option("--preset", args->preset, "Resolution and numerics: preview | default | fine");
-  run->add_option("--threads", args->threads, "OpenMP threads (0: all cores, or one below 1,000 discs where two are slower)")->check(CLI::NonNegativeNumber);
+  run->add_option("--threads", args->threads, "OpenMP threads (0: all cores, or one below 1,000 discs where two are slower)")
+      ->check(countFromZero(kMaxThreads, "all cores"));
+  run->add_flag("--overwrite", args->overwrite,
+                "Start afresh in a folder that holds an interrupted run (deletes its checkpoint)");
+  run->add_flag("--allow-large", args->allow_large,
+                "Run a scene above the size limits (1e6 discs, 1e7 steps, half the machine's memory)");
   run->add_flag("--print-scene", args->print_scene, "Print the full resolved scene and exit");
   run->add_flag("--list-models", args->list_models, "List the registered bond and contact laws");
   run->add_flag("--quiet,-q", args->quiet, "No progress and no summary on the terminal");

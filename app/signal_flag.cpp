@@ -1,14 +1,36 @@
 #include "app/signal_flag.h"
 
+#include <unistd.h>
+
 #include <csignal>
+#include <cstring>
+
+#include "app/exit_codes.h"
 
 namespace chipdem::app {
 namespace {
 std::atomic<bool> g_stop{false};
+// Copies the handler reads; each is written whole before its pointer is published and never
+// freed (a handful per process), so the handler never sees a string being changed.
+std::atomic<const char*> g_at_once_message{nullptr};
+std::atomic<const char*> g_remove_path{nullptr};
+constexpr char kSecondSignal[] = "chipdem: second stop signal: stopped at once (the last checkpoint stays)\n";
 
-extern "C" void onStopSignal(int sig) {
-  g_stop.store(true);
-  std::signal(sig, SIG_DFL);
+const char* lastingCopy(const std::string& text) {
+  char* copy = new char[text.size() + 1];
+  std::memcpy(copy, text.c_str(), text.size() + 1);
+  return copy;
+}
+
+// Only async-signal-safe calls: write, unlink, _exit.
+extern "C" void onStopSignal(int) {
+  const char* at_once = g_at_once_message.load();
+  const bool first = !g_stop.exchange(true);
+  if (first && !at_once) return;  // the run stops cleanly at the end of its step
+  const char* message = at_once ? at_once : kSecondSignal;
+  (void)!write(STDERR_FILENO, message, std::strlen(message));
+  if (const char* path = g_remove_path.load()) unlink(path);
+  _exit(kExitInterrupted);
 }
 }  // namespace
 
@@ -20,5 +42,11 @@ const std::atomic<bool>& installStopSignals() {
   std::signal(SIGXFSZ, SIG_IGN);
   return g_stop;
 }
+
+void stopAtOnceOnSignal(const std::string& message) {
+  g_at_once_message.store(message.empty() ? nullptr : lastingCopy(message + "\n"));
+}
+
+void removeOnStopAtOnce(const std::string& path) { g_remove_path.store(path.empty() ? nullptr : lastingCopy(path)); }
 
 }  // namespace chipdem::app

@@ -89,6 +89,7 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
   out.xdmf_path = (fs::path(opt.out_dir) / "run.xdmf").string();
   auto info = [&](const std::string& s) { if (opt.info) opt.info(s); };
 
+  checkRunSize(estimateRunSize(scene, omp_get_max_threads()), scene, opt.size_limits, machineMemoryBytes());
   CuttingSetup setup = buildCuttingSetup(scene);
   World& w = setup.world;
   const CuttingGeometry& g = setup.geometry;
@@ -104,10 +105,11 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
   ThreadTuner tuner(tune_threads ? max_threads : 1);
   int team = max_threads;
   {
+    const RunSize size = measureRunSize(setup, max_threads);
+    checkRunSize(size, scene, opt.size_limits, machineMemoryBytes());
     std::ostringstream s;
-    s << w.particles.size() << " particles, " << w.bonds.size() << " bonds; critical step "
-      << setup.critical.time_step << " s x safety " << scene.numerics.time_step_safety_factor
-      << " -> time step " << dt << " s, " << setup.total_steps << " steps";
+    s << describeRunSize(size) << "; critical step " << setup.critical.time_step << " s x safety "
+      << scene.numerics.time_step_safety_factor << " -> time step " << dt << " s";
     if (scene.numerics.mass_scaling_factor != 1)
       s << "; mass scaling x" << scene.numerics.mass_scaling_factor;
     info(s.str());
@@ -248,6 +250,7 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
   };
 
   if (!opt.resume) frame();
+  if (opt.steps_begin) opt.steps_begin();
   try {
     const auto stopWanted = [&] {
       return (opt.stop_requested && opt.stop_requested->load(std::memory_order_relaxed)) ||

@@ -3,9 +3,11 @@
 // probes (forces, energy, contour), frames, progress and clean finishing on any outcome.
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "engine/run/phase_times.h"
+#include "engine/run/run_size.h"
 #include "engine/run/run_summary.h"
 #include "engine/scene/scene_spec.h"
 
@@ -24,6 +26,11 @@ struct RunOptions {
   // Tests: behave as if a stop signal came after this many steps in total (0: never).
   long stop_after_steps = 0;
   bool phase_times = false;  // time each thread's phases (RunOutcome::phase_times)
+  // Refuse (RunTooLarge) a scene above these; empty: only what no run can hold is refused.
+  std::optional<RunSizeLimits> size_limits;
+  // Called once before the first step, when the stop request starts to be answered at a step's
+  // end (before it, a caller may rather stop at once: nothing is worth saving yet).
+  std::function<void()> steps_begin;
 };
 
 struct RunOutcome {
@@ -34,7 +41,8 @@ struct RunOutcome {
 
 // Runs the cut; never throws for simulation failures (they end up in summary.status and
 // message); throws h5::IoError when outputs cannot be written and CheckpointError
-// (engine/io/checkpoint.h) when a resume finds no usable checkpoint.
+// (engine/io/checkpoint.h) when a resume finds no usable checkpoint, RunTooLarge
+// (engine/run/run_size.h) for a scene above options.size_limits.
 RunOutcome runCut(const SceneSpec& scene, const RunOptions& options);
 
 }  // namespace chipdem
