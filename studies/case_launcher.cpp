@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <sched.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -28,8 +29,16 @@ struct Running {
   Clock::time_point start;
 };
 
-// In the child: stdout/stderr to the log, then exec. Only async-signal-safe calls here.
-[[noreturn]] void execChild(const std::vector<char*>& argv, const std::vector<char*>& envp, int log_fd) {
+// In the child: dies with the study (SIGTERM when the forking process ends; a study that died
+// before this line is seen as a changed parent), stdout/stderr to the log, then exec. Only
+// async-signal-safe calls here.
+[[noreturn]] void execChild(const std::vector<char*>& argv, const std::vector<char*>& envp, int log_fd,
+                            pid_t study_pid) {
+  struct sigaction default_action {};
+  default_action.sa_handler = SIG_DFL;  // the study's handler would only note a stop, and exec is near
+  sigaction(SIGTERM, &default_action, nullptr);
+  sigaction(SIGINT, &default_action, nullptr);
+  if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || getppid() != study_pid) _exit(128 + SIGTERM);
   dup2(log_fd, STDOUT_FILENO);
   dup2(log_fd, STDERR_FILENO);
   close(log_fd);
@@ -66,6 +75,7 @@ pid_t startJob(const CaseJob& job) {
   std::vector<char*> envp;
   for (const std::string& entry : environment) envp.push_back(const_cast<char*>(entry.c_str()));
   envp.push_back(nullptr);
+  const pid_t study_pid = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
     close(log_fd);
@@ -73,7 +83,7 @@ pid_t startJob(const CaseJob& job) {
   }
   if (pid == 0) {
     fcntl(log_fd, F_SETFD, 0);
-    execChild(argv, envp, log_fd);
+    execChild(argv, envp, log_fd, study_pid);
   }
   close(log_fd);
   std::ofstream(job.pid_path) << pid << "\n";
@@ -129,9 +139,11 @@ std::vector<CaseProcessResult> runCaseProcesses(const std::vector<CaseJob>& jobs
   const auto stopRequested = [&] { return stop && stop->load(); };
   while (next < jobs.size() || !running.empty()) {
     while (!stopRequested() && next < jobs.size() && static_cast<int>(running.size()) < std::max(1, max_parallel)) {
-      if (callbacks.before_start) callbacks.before_start(jobs[next]);
-      running.push_back(Running{startJob(jobs[next]), next, Clock::now()});
-      if (callbacks.started) callbacks.started(jobs[next]);
+      CaseJob job = jobs[next];
+      if (!callbacks.before_start || callbacks.before_start(job)) {
+        running.push_back(Running{startJob(job), next, Clock::now()});
+        if (callbacks.started) callbacks.started(job);
+      }
       ++next;
     }
     if (stopRequested() && !stopping) {

@@ -1,7 +1,9 @@
 #pragma once
 // Runs case processes, N at a time: each case is `chipdem run DIR/cases/<id>/scene.toml --out
 // DIR/cases/<id> --quiet` as its own process (fork/exec of the chipdem executable), with its
-// output in log.txt and its pid in running.pid while it runs. Separate processes isolate
+// output in log.txt and its pid in running.pid while it runs. A case process gets SIGTERM when
+// the study process dies (PR_SET_PDEATHSIG; kill -9 included): it checkpoints and exits, and
+// no orphan goes on writing into the study's folder. Separate processes isolate
 // crashes, let each run choose its own threads, and make kill/resume behave as on a cluster.
 #include <atomic>
 #include <functional>
@@ -28,7 +30,9 @@ struct CaseProcessResult {
 };
 
 struct LaunchCallbacks {
-  std::function<void(const CaseJob&)> before_start;  // e.g. prepare the case folder
+  // Prepares the case folder; may change the job (a case found resumable after a wait) or
+  // return false: not to be started (its result is on disk already, or a stop came).
+  std::function<bool(CaseJob&)> before_start;
   std::function<void(const CaseJob&)> started;
   std::function<void(const CaseProcessResult&)> finished;
   std::function<void()> tick;  // a few times a second while cases run (progress display)

@@ -1,14 +1,17 @@
 #include <csignal>
 #include "studies/study_runner.h"
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 #include <map>
 #include <set>
 #include <ostream>
 #include <sstream>
 
 #include "engine/io/hdf5_handles.h"
+#include "engine/io/run_folder_lock.h"
 #include "render/movie_writer.h"
 #include "render/render_run.h"
 #include "studies/accuracy_plot.h"
@@ -95,6 +98,24 @@ void recordOutcome(const StudyRunOptions& o, const StudyCase& c, const CaseProce
   writeCaseOutcome(o.out_dir, c.id, "case process " + result.describe() + (log.empty() ? "" : ": " + log));
 }
 
+// A case folder whose lock a live process holds (a case process of an earlier study that is
+// still writing, or a run started by hand) is never touched: waits until it is released.
+// False when a stop came first.
+bool waitWhileLocked(const StudyRunOptions& o, const StudyCase& c, Streams io) {
+  const std::string dir = caseDir(o.out_dir, c.id);
+  bool told = false;
+  while (const std::optional<long> holder = runFolderLockHolder(dir)) {
+    if (o.stop && o.stop->load()) return false;
+    if (!told)
+      io.err << "chipdem " << o.command_name << ": case " << c.id << " is being written by another process"
+             << (*holder > 0 ? " (pid " + std::to_string(*holder) + ")" : "") << ", which holds "
+             << runFolderLockPath(dir) << "; waiting for it\n";
+    told = true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return true;
+}
+
 struct RunTally {
   int ran = 0, skipped = 0;
   bool interrupted = false;
@@ -112,16 +133,27 @@ RunTally runCases(const StudyRunOptions& o, const std::vector<const StudyCase*>&
       ++tally.skipped;
       continue;
     }
-    const bool resume = found.at(c->id).state == CaseState::kInterrupted && caseCanResume(o.out_dir, c->id);
-    if (resume) resuming.insert(c->id);
-    jobs.push_back(jobFor(o, *c, parallel, resume));
+    jobs.push_back(jobFor(o, *c, parallel, false));  // resumed or not: decided as it starts
     by_id[c->id] = c;
   }
   StudyProgress progress(o.progress ? &io.err : nullptr, static_cast<int>(selected.size()), tally.skipped, parallel,
                          o.command_name);
   LaunchCallbacks callbacks;
-  callbacks.before_start = [&](const CaseJob& job) {
-    prepareCaseDir(o.out_dir, *by_id.at(job.id), resuming.count(job.id) > 0);
+  callbacks.before_start = [&](CaseJob& job) {
+    const StudyCase& c = *by_id.at(job.id);
+    if (!waitWhileLocked(o, c, io)) return false;
+    // What is on disk may have changed while another process held the case: look again.
+    const CaseInspection now = inspectCase(o.out_dir, c);
+    if (!needsRun(now, o.retry_failed)) {
+      io.err << "chipdem " << o.command_name << ": case " << c.id << " is " << caseStateName(now.state)
+             << " (written by the other process): its result is kept\n";
+      return false;
+    }
+    const bool resume = now.state == CaseState::kInterrupted && caseCanResume(o.out_dir, c.id);
+    if (resume) resuming.insert(c.id); else resuming.erase(c.id);
+    job.argv = jobFor(o, c, parallel, resume).argv;
+    prepareCaseDir(o.out_dir, c, resume);
+    return true;
   };
   callbacks.started = [&](const CaseJob&) { progress.started(); };
   callbacks.finished = [&](const CaseProcessResult& r) {
