@@ -8,6 +8,7 @@
 #include "app/calibration_report.h"
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "app/output_folder.h"
 #include "engine/calibration/calibration.h"
 #include "engine/scene/number_format.h"
 #include "engine/scene/material_presets.h"
@@ -70,6 +71,9 @@ int calibrateCommand(const CalibrateArgs& a) {
       return kExitBadInput;
     }
   }
+  if (!a.out_dir.empty()) {
+    if (int rc = prepareOutputFolder("calibrate", a.out_dir); rc != kExitOk) return rc;
+  }
   const MaterialTargets targets;
   if (a.measure_only) {
     MaterialMeasures m = measureMaterial(scene, a.options);
@@ -88,7 +92,6 @@ int calibrateCommand(const CalibrateArgs& a) {
     std::cerr << "chipdem calibrate: --out DIR is required\n";
     return kExitBadInput;
   }
-  std::filesystem::create_directories(a.out_dir);
   const auto log = [](const CalibrationStep& s) {
     std::cout << "iteration " << s.iteration << ": ";
     printMeasures(std::cout, s.measures);

@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/option_checks.h"
+#include "app/output_folder.h"
 #include "app/signal_flag.h"
 #include "engine/io/checkpoint.h"
 #include "engine/io/hdf5_handles.h"
@@ -44,21 +45,6 @@ SceneSources sourcesFrom(const RunArgs& a) {
   if (!a.preset.empty()) s.preset = a.preset;
   s.overrides = a.sets;
   return s;
-}
-
-int prepareOutDir(const std::string& dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    std::cerr << "chipdem run: cannot create output folder '" << dir << "': " << ec.message() << "\n";
-    return kExitIoError;
-  }
-  if (access(dir.c_str(), W_OK) != 0) {
-    std::cerr << "chipdem run: output folder '" << dir << "' is not writable\n";
-    return kExitIoError;
-  }
-  return kExitOk;
 }
 
 #ifdef CHIPDEM_HAVE_RENDER
@@ -264,7 +250,7 @@ int runCommand(const RunArgs& a) {
     std::cerr << "chipdem run: --out DIR is required (the folder for run.h5)\n";
     return kExitBadInput;
   }
-  if (int rc = prepareOutDir(out_dir); rc != kExitOk) return rc;
+  if (int rc = prepareOutputFolder("run", out_dir); rc != kExitOk) return rc;
   std::optional<RunFolderLock> lock;
   if (int rc = lockOutDir(out_dir, lock); rc != kExitOk) return rc;
   if (!resume && !a.overwrite) {

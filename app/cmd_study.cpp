@@ -6,6 +6,7 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "app/option_checks.h"
 #include "app/signal_flag.h"
 #include "studies/case_launcher.h"
 #include "studies/study_runner.h"
@@ -46,7 +47,7 @@ CommandAction registerStudyCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("study", "Run a parametric study (sweeps over scene keys), resumable");
   sub->add_option("study", a->run.study_file, "Study file (TOML, see docs/studies.md)")->required()->check(CLI::ExistingFile);
   sub->add_option("--out,-o", a->run.out_dir, "Output folder: cases/<id>/, summary.csv, summary.h5, plots/");
-  sub->add_option("--jobs,-j", a->run.jobs, "Cases run at once (0: the cores)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--jobs,-j", a->run.jobs, "Cases run at once (0: the cores)")->check(countFromZero(1024, "the cores"));
   sub->add_flag("--render", a->run.render, "Each case's frames and movie, and a contact sheet of all cases");
   sub->add_flag("--list-cases", a->list_cases, "Print the case ids, one a line, and exit");
   sub->add_option("--case", a->run.only_case, "Run only this case (for job arrays; no summary)");

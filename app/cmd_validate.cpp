@@ -7,6 +7,7 @@
 
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "app/option_checks.h"
 #include "app/signal_flag.h"
 #include "studies/case_launcher.h"
 #include "studies/validation_runner.h"
@@ -55,7 +56,7 @@ CommandAction registerValidateCommand(CLI::App& app) {
   sub->add_option("--reference-preset", a->reference_preset,
                   "The preset the convergence criterion compares with (default: the set's, `fine`, 3.5 um discs)");
   sub->add_option("--set", a->run.set.overrides, "KEY=VALUE for every case (e.g. cut.cut_length_mm=0.05); repeatable");
-  sub->add_option("--jobs,-j", a->run.jobs, "Cases run at once (0: the cores)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--jobs,-j", a->run.jobs, "Cases run at once (0: the cores)")->check(countFromZero(1024, "the cores"));
   sub->add_option("--measured", a->run.measured_file,
                   "Measured forces (CSV: swept keys, F_c_N_per_mm, F_t_N_per_mm, source) beside the simulated ones")
       ->check(CLI::ExistingFile);

@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <ostream>
 #include <regex>
+#include <sstream>
 #include <thread>
 
 #include "app/exit_codes.h"
@@ -78,13 +79,35 @@ static void prepareOutputFolder(const std::string& dir) {
   if (dir.empty()) throw RenderInputError("no output folder given (--out DIR)");
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    throw RenderInputError("output folder " + dir + " exists and is not a folder");
+    throw OutputFolderError("cannot create output folder " + dir + ": it exists and is not a folder");
   if (!fs::exists(dir, ec)) {
     fs::create_directories(dir, ec);
-    if (ec) throw RenderInputError("cannot create output folder " + dir + ": " + ec.message());
+    if (ec) throw OutputFolderError("cannot create output folder " + dir + ": " + ec.message());
   }
   if (::access(dir.c_str(), W_OK) != 0)
-    throw RenderInputError("output folder " + dir + " is not writable");
+    throw OutputFolderError("output folder " + dir + " is not writable");
+}
+
+// What a render of this size holds at once: the frame being drawn and those waiting for their
+// PNG encoder (RGBA each, twice: the GL buffer and its copy), and the discs' geometry.
+static double renderMemoryBytes(const RenderRunOptions& opt, long discs) {
+  const double image = 4.0 * opt.render.width_px * opt.render.height_px;
+  const int in_flight = 2 + std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8);
+  return 2 * image * in_flight + 512.0 * static_cast<double>(discs);
+}
+
+static std::string notEnoughMemory(const std::string& path, const RenderRunOptions& opt) {
+  long discs = 0;
+  try {
+    discs = static_cast<long>(io::RunReader(path).staticData().particleCount());
+  } catch (const std::exception&) {  // only for the message
+  }
+  std::ostringstream s;
+  s.precision(3);
+  s << "not enough memory to render " << opt.render.width_px << "x" << opt.render.height_px << " frames of "
+    << discs << " discs: it needs about " << renderMemoryBytes(opt, discs) / 1e9
+    << " GB; choose a smaller --size or free memory";
+  return s.str();
 }
 
 RenderRunResult renderRunFrames(const std::string& path, const RenderRunOptions& opt) {
@@ -172,6 +195,9 @@ int renderCommand(const std::string& path, const RenderRunOptions& opt, std::ost
         << opt.render.color_mode << ")\n";
     if (!r.movie_file.empty()) out << "movie: " << r.movie_file << '\n';
     return kExitOk;
+  } catch (const std::bad_alloc&) {
+    err << "chipdem render: " << notEnoughMemory(path, opt) << '\n';
+    return kExitIoError;
   } catch (const io::RunFileError& e) {
     err << "chipdem render: " << e.what() << '\n';
     return kExitBadInput;

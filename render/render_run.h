@@ -2,6 +2,7 @@
 // Whole-run entry points used by `chipdem render`, `chipdem plot` and `chipdem run --render`.
 #include <atomic>
 #include <iosfwd>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,11 @@ struct FrameRange {
 
 // --size "WxH" (e.g. 1280x720); throws RenderInputError for bad syntax or a zero/negative size.
 void parseImageSize(const std::string& text, int& width_px, int& height_px);
+
+// The output folder cannot be created or written (exit 4, as for every command).
+class OutputFolderError : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 struct RenderRunOptions {
   std::string out_dir;            // created if missing; must be writable
@@ -46,7 +52,8 @@ struct RenderRunResult {
 // Renders DIR/frame_NNNNNN.png for the chosen frames of a run file and, when asked, assembles the
 // movie. Everything that can be checked is checked before the first frame is drawn.
 // Throws io::RunFileError (missing/foreign/broken file), RenderInputError (no frames, bad range,
-// unknown colour mode, bad size, unwritable folder, movie format or ffmpeg missing), MovieError
+// unknown colour mode, bad size, movie format or ffmpeg missing), OutputFolderError (the
+// folder cannot be created or written), MovieError
 // (encoding failed; no partial movie is left) or std::runtime_error (a frame could not be written).
 RenderRunResult renderRunFrames(const std::string& run_h5_path, const RenderRunOptions& options);
 

@@ -4,7 +4,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <optional>
+
+#include "engine/io/run_folder_lock.h"
 
 namespace chipdem::io {
 
@@ -213,6 +217,19 @@ std::string RunReader::frameGroupName(int k) {
   return buf;
 }
 
+namespace {
+// Why an HDF5 file does not open: a run still writing it holds its folder's lock (and HDF5's
+// own lock on the file), or it is damaged.
+std::string openFailure(const std::string& path) {
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  if (const std::optional<long> holder = runFolderLockHolder(dir.empty() ? "." : dir))
+    return "the run is still being written (locked by " +
+           (*holder > 0 ? "chipdem process " + std::to_string(*holder) : std::string("a chipdem process")) +
+           ", " + runFolderLockPath(dir.empty() ? "." : dir) + "); read it when that run has ended";
+  return "cannot open HDF5 file (damaged?)";
+}
+}  // namespace
+
 RunReader::RunReader(const std::string& path) : path_(path), impl_(std::make_unique<Impl>()) {
   SilenceHdf5Errors quiet;
   impl_->path = path;
@@ -223,7 +240,7 @@ RunReader::RunReader(const std::string& path) : path_(path), impl_(std::make_uni
   if (H5Fis_hdf5(path.c_str()) <= 0)
     throw RunFileError(path, "", "not an HDF5 file (expected a chipdem run.h5)");
   impl_->file = Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!impl_->file.valid()) throw RunFileError(path, "", "cannot open HDF5 file");
+  if (!impl_->file.valid()) throw RunFileError(path, "", openFailure(path));
   hid_t f = impl_->file.get();
   if (!impl_->hasAttr(f, "format"))
     throw RunFileError(path, "/@format",

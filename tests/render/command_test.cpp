@@ -182,7 +182,7 @@ TEST(RenderCommand, UnwritableOutputFolder) {
     std::ofstream(blocker) << "x";
     auto o = smallOptions(blocker + "/sub");
     Result r = run(runFile(), o);
-    EXPECT_EQ(r.code, app::kExitBadInput);
+    EXPECT_EQ(r.code, app::kExitIoError);  // as in every command
     EXPECT_NE(r.err.find("output folder"), std::string::npos) << r.err;
     return;
   }
@@ -191,7 +191,7 @@ TEST(RenderCommand, UnwritableOutputFolder) {
   ::chmod(d.c_str(), 0555);
   Result r = run(runFile(), smallOptions(d));
   ::chmod(d.c_str(), 0755);
-  EXPECT_EQ(r.code, app::kExitBadInput);
+  EXPECT_EQ(r.code, app::kExitIoError);  // as in every command
   EXPECT_NE(r.err.find("not writable"), std::string::npos) << r.err;
 }
 

@@ -1,0 +1,11 @@
+#pragma once
+// Every command's output folder: created when missing and checked writable before anything is
+// computed; otherwise kExitIoError with a message naming the folder (as in every command).
+#include <string>
+
+namespace chipdem::app {
+
+// kExitOk, or kExitIoError after a line on stderr starting with "chipdem COMMAND: ".
+int prepareOutputFolder(const std::string& command, const std::string& dir);
+
+}  // namespace chipdem::app
