@@ -178,10 +178,27 @@ void printColorModes(std::ostream& out) {
         << m.description << '\n';
 }
 
+// Why a run is incomplete (empty when it is complete): killed before its end, or interrupted.
+static std::string whyIncomplete(const std::string& path) {
+  const auto summary = io::RunReader(path).readSummary();
+  if (!summary) return "it has no /summary (its run was killed before its end)";
+  if (summary->status == "interrupted")
+    return "its run was interrupted" + (summary->message.empty() ? "" : " (" + summary->message + ")");
+  return "";
+}
+
+static void warnIfIncomplete(const std::string& path, const std::string& command, std::ostream& err) {
+  const std::string why = whyIncomplete(path);
+  if (!why.empty())
+    err << "chipdem " << command << ": warning: " << path << " is an incomplete run: " << why
+        << "; what follows shows the part written\n";
+}
+
 int renderCommand(const std::string& path, const RenderRunOptions& opt, std::ostream& out,
                   std::ostream& err) {
   using namespace chipdem::app;
   try {
+    warnIfIncomplete(path, "render", err);
     RenderRunResult r = renderRunFrames(path, opt);
     if (r.interrupted) {
       err << "chipdem render: interrupted: " << r.frame_files.size() << " of " << r.frames_asked
@@ -214,6 +231,7 @@ int plotCommand(const std::string& path, const std::string& out_dir, std::ostrea
                 std::ostream& err) {
   using namespace chipdem::app;
   try {
+    warnIfIncomplete(path, "plot", err);
     auto files = plotRun(path, out_dir);
     if (files.empty()) {
       err << "chipdem plot: " << path << ": no /forces and no /tool/contour to plot\n";

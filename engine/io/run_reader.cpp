@@ -304,6 +304,11 @@ RunReader::RunReader(const std::string& path) : path_(path), impl_(std::make_uni
     // An interrupted run may have a count ahead of the groups written: keep what is there.
     int present = 0;
     while (present < count && impl_->exists(frameGroupName(present))) ++present;
+    // Only the tail of a killed run may be missing: a gap, or any shortfall in a run that
+    // was closed (it has /summary), is damage.
+    if (present < count && (impl_->exists("/summary") || impl_->exists(frameGroupName(present + 1))))
+      throw RunFileError(path, frameGroupName(present),
+                         "missing (the file holds " + std::to_string(count) + " frames): the file is damaged");
     frame_count_ = present;
   }
 }
@@ -330,6 +335,11 @@ FrameState RunReader::readFrame(int k) const {
   fs.tool_position_m = {tp[0], tp[1]};
   const std::size_t n = static_.particleCount();
   fs.position_m = impl_->readVec2d(g + "/position_m", n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(fs.position_m[i][0]) || !std::isfinite(fs.position_m[i][1]))
+      throw RunFileError(path_, g + "/position_m",
+                         "disc " + std::to_string(i) + " of frame " + std::to_string(k) +
+                             " has a non-finite position (NaN or infinity)");
   fs.rotation_rad = impl_->readArray<double>(g + "/rotation_rad", H5T_NATIVE_DOUBLE, 0, n);
   auto v = impl_->readArray<float>(g + "/velocity_m_per_s", H5T_NATIVE_FLOAT, 2, n);
   fs.velocity_m_per_s.resize(n);
@@ -342,7 +352,11 @@ FrameState RunReader::readFrame(int k) const {
 ForceSeries RunReader::readForces() const {
   SilenceHdf5Errors quiet;
   ForceSeries s;
-  if (!impl_->exists("/forces")) return s;
+  if (!impl_->exists("/forces")) {
+    // Every chipdem run writes it with /frames before its first step.
+    if (impl_->exists("/frames")) throw RunFileError(path_, "/forces", "missing: the file is damaged");
+    return s;
+  }
   s.time_s = impl_->readArray<double>("/forces/time_s", H5T_NATIVE_DOUBLE, 0);
   const std::size_t t = s.time_s.size();
   s.cut_length_mm = impl_->readArray<double>("/forces/cut_length_mm", H5T_NATIVE_DOUBLE, 0, t);

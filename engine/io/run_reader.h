@@ -174,8 +174,9 @@ class RunReader {
   const RunStatic& staticData() const { return static_; }
   // Frames present in the file (the /frames `count` attribute, limited to the groups present).
   int frameCount() const { return frame_count_; }
+  // RunFileError naming the frame and the disc when a position is NaN or infinite.
   FrameState readFrame(int k) const;
-  ForceSeries readForces() const;  // empty series when /forces is absent
+  ForceSeries readForces() const;  // empty when /forces is absent from a file without frames; RunFileError (missing) with them
   ToolPath readToolPath() const;
   ToolContour readToolContour() const;  // empty when /tool/contour is absent
   std::optional<BondTable> readBonds() const;

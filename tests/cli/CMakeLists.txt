@@ -2,7 +2,7 @@
 set(CLI_TEST_ENV "CHIPDEM=$<TARGET_FILE:chipdem>")
 set(CLI_TESTS bad_input interrupt print_scene resume resume_errors disk_full keep_resumable size_and_stop)
 if(CHIPDEM_BUILD_RENDER)
-  list(APPEND CLI_TESTS study study_orphans validate one_answer)  # `chipdem study` and `validate` come with the render module
+  list(APPEND CLI_TESTS study study_orphans validate one_answer incomplete_run)  # `chipdem study` and `validate` come with the render module
 endif()
 foreach(name ${CLI_TESTS})
   add_test(NAME cli.${name}
