@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <ostream>
 #include <regex>
+#include <sstream>
 #include <thread>
 
 #include "app/exit_codes.h"
@@ -78,13 +79,35 @@ static void prepareOutputFolder(const std::string& dir) {
   if (dir.empty()) throw RenderInputError("no output folder given (--out DIR)");
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    throw RenderInputError("output folder " + dir + " exists and is not a folder");
+    throw OutputFolderError("cannot create output folder " + dir + ": it exists and is not a folder");
   if (!fs::exists(dir, ec)) {
     fs::create_directories(dir, ec);
-    if (ec) throw RenderInputError("cannot create output folder " + dir + ": " + ec.message());
+    if (ec) throw OutputFolderError("cannot create output folder " + dir + ": " + ec.message());
   }
   if (::access(dir.c_str(), W_OK) != 0)
-    throw RenderInputError("output folder " + dir + " is not writable");
+    throw OutputFolderError("output folder " + dir + " is not writable");
+}
+
+// What a render of this size holds at once: the frame being drawn and those waiting for their
+// PNG encoder (RGBA each, twice: the GL buffer and its copy), and the discs' geometry.
+static double renderMemoryBytes(const RenderRunOptions& opt, long discs) {
+  const double image = 4.0 * opt.render.width_px * opt.render.height_px;
+  const int in_flight = 2 + std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8);
+  return 2 * image * in_flight + 512.0 * static_cast<double>(discs);
+}
+
+static std::string notEnoughMemory(const std::string& path, const RenderRunOptions& opt) {
+  long discs = 0;
+  try {
+    discs = static_cast<long>(io::RunReader(path).staticData().particleCount());
+  } catch (const std::exception&) {  // only for the message
+  }
+  std::ostringstream s;
+  s.precision(3);
+  s << "not enough memory to render " << opt.render.width_px << "x" << opt.render.height_px << " frames of "
+    << discs << " discs: it needs about " << renderMemoryBytes(opt, discs) / 1e9
+    << " GB; choose a smaller --size or free memory";
+  return s.str();
 }
 
 RenderRunResult renderRunFrames(const std::string& path, const RenderRunOptions& opt) {
@@ -155,10 +178,27 @@ void printColorModes(std::ostream& out) {
         << m.description << '\n';
 }
 
+// Why a run is incomplete (empty when it is complete): killed before its end, or interrupted.
+static std::string whyIncomplete(const std::string& path) {
+  const auto summary = io::RunReader(path).readSummary();
+  if (!summary) return "it has no /summary (its run was killed before its end)";
+  if (summary->status == "interrupted")
+    return "its run was interrupted" + (summary->message.empty() ? "" : " (" + summary->message + ")");
+  return "";
+}
+
+static void warnIfIncomplete(const std::string& path, const std::string& command, std::ostream& err) {
+  const std::string why = whyIncomplete(path);
+  if (!why.empty())
+    err << "chipdem " << command << ": warning: " << path << " is an incomplete run: " << why
+        << "; what follows shows the part written\n";
+}
+
 int renderCommand(const std::string& path, const RenderRunOptions& opt, std::ostream& out,
                   std::ostream& err) {
   using namespace chipdem::app;
   try {
+    warnIfIncomplete(path, "render", err);
     RenderRunResult r = renderRunFrames(path, opt);
     if (r.interrupted) {
       err << "chipdem render: interrupted: " << r.frame_files.size() << " of " << r.frames_asked
@@ -172,6 +212,9 @@ int renderCommand(const std::string& path, const RenderRunOptions& opt, std::ost
         << opt.render.color_mode << ")\n";
     if (!r.movie_file.empty()) out << "movie: " << r.movie_file << '\n';
     return kExitOk;
+  } catch (const std::bad_alloc&) {
+    err << "chipdem render: " << notEnoughMemory(path, opt) << '\n';
+    return kExitIoError;
   } catch (const io::RunFileError& e) {
     err << "chipdem render: " << e.what() << '\n';
     return kExitBadInput;
@@ -188,6 +231,7 @@ int plotCommand(const std::string& path, const std::string& out_dir, std::ostrea
                 std::ostream& err) {
   using namespace chipdem::app;
   try {
+    warnIfIncomplete(path, "plot", err);
     auto files = plotRun(path, out_dir);
     if (files.empty()) {
       err << "chipdem plot: " << path << ": no /forces and no /tool/contour to plot\n";
