@@ -1,8 +1,8 @@
 #pragma once
 // The names under which the interaction laws are known to scene files (bonds.law,
-// contacts.normal_law, ...). The scene schema validates law keys against these lists, so the
-// law registry is the one place that decides which names exist: when a law is added, its name
-// is added here (or these functions are re-implemented on top of the registry).
+// contacts.normal_law, ...), read from the law registry (registry.h), so a law added there is
+// a valid name in a scene with nothing else to change. The scene schema validates law keys
+// against these lists.
 #include <string>
 #include <vector>
 

@@ -5,18 +5,30 @@
 #include "engine/laws/contact_laws.h"
 
 namespace chipdem {
+namespace {
 
-const std::vector<LawEntry>& lawRegistry() {
-  static const std::vector<LawEntry> entries = {
+// One entry per law of the list, in its order.
+template <class... Laws>
+void addEntries(std::vector<LawEntry>& entries, LawCategory category, LawList<Laws...>) {
+  (entries.push_back({category, Laws::name, Laws::description}), ...);
+}
+
+std::vector<LawEntry> buildRegistry() {
+  std::vector<LawEntry> entries = {
       {LawCategory::Bond, "beam",
        "2-D Euler-Bernoulli cohesive beam (Andre et al. 2012): axial, shear and end moments; "
        "breaks on max normal stress (axial + bending) or peak shear stress; Kelvin-Voigt damping"},
-      {LawCategory::NormalContact, LinearDashpotNormal::name,
-       "F_n = K delta + 2 alpha sqrt(K M_eq) d(delta)/dt, repulsive only (Iliescu et al. 2010)"},
-      {LawCategory::TangentialContact, IncrementalCoulombTangential::name,
-       "incremental spring K_t with history per contact, Coulomb limit mu F_n"},
-      {LawCategory::CohesiveContact, NoCohesion::name, "no attraction between unbonded discs"},
   };
+  addEntries(entries, LawCategory::NormalContact, NormalContactLaws{});
+  addEntries(entries, LawCategory::TangentialContact, TangentialContactLaws{});
+  addEntries(entries, LawCategory::CohesiveContact, CohesiveContactLaws{});
+  return entries;
+}
+
+}  // namespace
+
+const std::vector<LawEntry>& lawRegistry() {
+  static const std::vector<LawEntry> entries = buildRegistry();
   return entries;
 }
 

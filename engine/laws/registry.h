@@ -1,7 +1,8 @@
 #pragma once
-// The registry of interaction laws, by lower-case name (LAMMPS style): the one place that
-// says which laws exist. `chipdem run --list-models` prints it; scene validation takes the
-// allowed names from it (law_names.cpp).
+// The registry of interaction laws, by lower-case name (LAMMPS style): the bond law, and the
+// contact laws of the lists in engine/laws/contact_laws.h (each law's name and description
+// are its own). `chipdem run --list-models` prints it; scene validation takes the allowed
+// names from it (law_names.cpp).
 #include <string>
 #include <vector>
 

@@ -12,6 +12,7 @@
 #include <climits>
 #include <type_traits>
 
+#include "engine/laws/contact_laws.h"
 #include "engine/run/disc_stress.h"
 #include "engine/run/simulation.h"
 
@@ -55,7 +56,8 @@ auto withFlags(bool a, bool b, bool c, Fn&& fn) {
 
 }  // namespace
 
-// The forces of pairs pair(lo) .. pair(hi - 1); returns the largest overlap beyond
+// The forces of pairs pair(lo) .. pair(hi - 1) under the contact law Law (ComposedContactLaw:
+// crack faces, kCracks, with the linear law's bilinear spring); returns the largest overlap beyond
 // max_overlap_fraction times the smaller radius, m (0 when none is beyond).
 // kCracks: some pair has a crack-face law (else every pair has the particles' law, read once).
 // kPartial: some discs sleep: a sleeping end gets nothing and its awake partner books the
@@ -63,7 +65,7 @@ auto withFlags(bool a, bool b, bool c, Fn&& fn) {
 // kept for discStress. The arrays' base pointers are locals: the stores cannot change them.
 // Both ends' sums go through memory: keeping disc i's in registers over its run of pairs
 // (the list is sorted by i) spilled them, and cost 18 % more instructions.
-template <bool kCracks, bool kPartial, bool kStress, class PairAt, class Owns>
+template <class Law, bool kCracks, bool kPartial, bool kStress, class PairAt, class Owns>
 double Simulation::contactLoop(long lo, long hi, PairAt pair, Owns owns,
                                std::vector<SharedContactTerm>& deferred) {
   ParticleArrays& p = w_.particles;
@@ -115,7 +117,7 @@ double Simulation::contactLoop(long lo, long hi, PairAt pair, Owns owns,
       if (kStress) pair_fx[k] = pair_fy[k] = 0;
       // Separation releases the tangential spring.
       if (spring[k] != 0) {
-        const double work = 0.5 * lawOf(k).tangential_stiffness * spring[k] * spring[k];
+        const double work = Law::springEnergy(spring[k], lawOf(k));
         spring[k] = 0;
         if (i_awake) add(i, owns(i), 0, 0, 0, 0, share_i * work, kNoStress);
         if (j_awake) add(j, owns(j), 0, 0, 0, 0, share_j * work, kNoStress);
@@ -132,10 +134,12 @@ double Simulation::contactLoop(long lo, long hi, PairAt pair, Owns owns,
     const double arm_i = ri - 0.5 * overlap, arm_j = rj - 0.5 * overlap;
     const double spin = omega[j] * arm_j + omega[i] * arm_i;
     const double vrx = (vx[j] - vx[i]) - spin * tx, vry = (vy[j] - vy[i]) - spin * ty;
-    const NormalResult fn =
-        LinearDashpotNormal::evaluate(overlap, -(vrx * nx + vry * ny), dashpot[k], law);
-    const TangentialResult ft =
-        IncrementalCoulombTangential::evaluate(spring[k], {vrx * tx + vry * ty, fn.force, dt}, law);
+    // Curvature 1/R*: for a law that ignores it the division is dead code, left out.
+    const NormalContact contact{overlap, -(vrx * nx + vry * ny), dashpot[k], reach / (ri * rj)};
+    const ContactForces forces =
+        Law::evaluate(kCracks && bond[k] >= 0, contact, spring[k], vrx * tx + vry * ty, dt, law);
+    const NormalResult& fn = forces.normal;
+    const TangentialResult& ft = forces.tangential;
     spring[k] = ft.spring;
     const Vec2 f(fn.force * nx + ft.force * tx, fn.force * ny + ft.force * ty);  // on j
     const double damped = fn.damping_power * dt;
@@ -190,21 +194,26 @@ void Simulation::contactChunk(int t, int threads) {
                            active_.all ? lo : awake[lo],
                            t == 0 ? LONG_MIN : (bond_lo < bond_hi ? bondAt(bond_lo) : LONG_MAX),
                            bond_hi < m ? bondAt(bond_hi) : LONG_MAX};
-  excess = withFlags(w_.pairs.has_cracks, !active_.all, disc_stress_, [&](auto cracks, auto partial, auto stress) {
-    constexpr bool kCracks = decltype(cracks)::value, kPartial = decltype(partial)::value;
-    constexpr bool kStress = decltype(stress)::value;
-    const auto at = [awake](long a) -> long { return kPartial ? awake[a] : a; };
-    return threads == 1 ? contactLoop<kCracks, kPartial, kStress>(lo, hi, at, OwnsAll{}, deferred)
-                        : contactLoop<kCracks, kPartial, kStress>(lo, hi, at, owner, deferred);
+  excess = withContactLaw(contact_law_, [&](auto law) {
+    using Law = decltype(law);
+    return withFlags(w_.pairs.has_cracks, !active_.all, disc_stress_, [&](auto cracks, auto partial, auto stress) {
+      constexpr bool kCracks = decltype(cracks)::value, kPartial = decltype(partial)::value;
+      constexpr bool kStress = decltype(stress)::value;
+      const auto at = [awake](long a) -> long { return kPartial ? awake[a] : a; };
+      return threads == 1 ? contactLoop<Law, kCracks, kPartial, kStress>(lo, hi, at, OwnsAll{}, deferred)
+                          : contactLoop<Law, kCracks, kPartial, kStress>(lo, hi, at, owner, deferred);
+    });
   });
 }
 
 // A pair that joined after the contact phase (its bond broke in this step): its terms wait
 // for the gather, after every other contact's.
 double Simulation::pairContact(long k) {
-  return withFlags(true, !active_.all, disc_stress_, [&](auto, auto partial, auto stress) {
-    return contactLoop<true, decltype(partial)::value, decltype(stress)::value>(
-        k, k + 1, [](long a) { return a; }, OwnsNone{}, joined_terms_);
+  return withContactLaw(contact_law_, [&](auto law) {
+    return withFlags(true, !active_.all, disc_stress_, [&](auto, auto partial, auto stress) {
+      return contactLoop<decltype(law), true, decltype(partial)::value, decltype(stress)::value>(
+          k, k + 1, [](long a) { return a; }, OwnsNone{}, joined_terms_);
+    });
   });
 }
 

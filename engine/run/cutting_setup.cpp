@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/laws/contact_laws.h"
 #include "engine/laws/law_names.h"
 #include "engine/run/domain.h"
 #include "engine/specimen/lattice_builder.h"
@@ -96,6 +97,7 @@ void applyMaterial(const SceneSpec& scene, World& w) {
   const ContactsSpec& cs = scene.contacts;
   w.particle_contact = contactFrom(cs.normal_modulus_GPa, cs.tangential_stiffness_ratio,
                                    cs.damping_ratio, cs.friction_coefficient, w.thickness);
+  w.contact_law = contactLawChoice(cs.normal_law, cs.tangential_law, cs.cohesive_law);
   w.deriveCrackContacts();
 }
 
@@ -161,7 +163,7 @@ CuttingSetup buildCuttingSetup(const SceneSpec& scene) {
   w.tool.contour.reset(w.tool.shape->flankEnd(), w.tool.shape->rakeEnd(),
                        scene.probes.contour_bin_um * 1e-6);
 
-  out.critical = criticalTimeStep(w);
+  out.critical = criticalTimeStep(w, 6, scene.numerics.max_overlap_fraction);
   out.params.time_step = scene.numerics.time_step_safety_factor * out.critical.time_step;
   out.params.global_damping = scene.numerics.global_damping_per_us * 1e6;
   out.params.skin = scene.numerics.neighbour_skin_fraction * d;

@@ -24,9 +24,6 @@
 namespace chipdem {
 namespace {
 
-using Normal = LinearDashpotNormal;
-using Tangential = IncrementalCoulombTangential;
-
 double pairReducedMass(double a, double b) { return a * b / (a + b); }
 
 }  // namespace
@@ -40,7 +37,7 @@ double EnergySnapshot::balanceError(double initial_stored) const {
 }
 
 Simulation::Simulation(World& world, const SimulationParams& params)
-    : w_(world), params_(params) {
+    : w_(world), params_(params), contact_law_(world.contact_law) {
   const std::size_t n = w_.particles.size();
   if (w_.bond_offset.size() != n + 1) w_.finaliseBonds();
   w_.tool.spring.assign(n, 0.0);
@@ -459,7 +456,10 @@ Simulation::ListUpdate Simulation::listUpdateNeeded(double max_disp_sq, const Ve
 }
 
 double Simulation::pairDashpot(std::int32_t a, std::int32_t b, std::int32_t bond) const {
-  return Normal::dashpot(pairReducedMass(w_.particles.mass[a], w_.particles.mass[b]), w_.contactLawFor(bond));
+  const double reduced_mass = pairReducedMass(w_.particles.mass[a], w_.particles.mass[b]);
+  return withContactLaw(contact_law_, [&](auto law) {
+    return decltype(law)::dashpot(bond >= 0, reduced_mass, w_.contactLawFor(bond));
+  });
 }
 
 // The bond joining a and b that is still intact, or else the last broken one, or -1.
@@ -833,6 +833,33 @@ Vec2 Simulation::fromToolEdge(std::int32_t k) const {
   return Vec2(0.5 * (p.x[i] + p.x[j]), 0.5 * (p.y[i] + p.y[j])) - w_.tool.position;
 }
 
+// J, stored in the disc-disc and tool contacts: their normal springs and tangential springs.
+template <class Law>
+double Simulation::contactEnergy() const {
+  const ParticleArrays& p = w_.particles;
+  const PairList& c = w_.pairs;
+  double e = 0;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const auto i = c.i[k], j = c.j[k];
+    if (p.asleep[i] == kLeftDomain || p.asleep[j] == kLeftDomain) continue;  // out of the model
+    const ContactParams& law = w_.contactLawFor(c.bond[k]);
+    const double ri = p.radius[i], rj = p.radius[j];
+    const double overlap = ri + rj - std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
+    if (overlap > 0) e += Law::normalEnergy(c.bond[k] >= 0, overlap, (ri + rj) / (ri * rj), law);
+    e += Law::springEnergy(c.spring[k], law);
+  }
+  if (w_.tool.shape) {
+    const ContactParams& tl = w_.tool.contact;
+    for (const auto i : w_.tool.candidates) {
+      const double overlap =
+          p.radius[i] - w_.tool.shape->proximity(Vec2(p.x[i], p.y[i]) - w_.tool.position).distance;
+      if (overlap > 0) e += Law::normalEnergy(false, overlap, 1 / p.radius[i], tl);
+      e += Law::springEnergy(w_.tool.spring[i], tl);
+    }
+  }
+  return e;
+}
+
 EnergySnapshot Simulation::energy() const {
   const ParticleArrays& p = w_.particles;
   EnergySnapshot e;
@@ -851,24 +878,7 @@ EnergySnapshot Simulation::energy() const {
     const auto bond = static_cast<std::int32_t>(k);
     e.bond += evaluateBeamBond(bondInput(w_, bond), b.sections[b.type[k]], 0, bondDamage(b, bond)).energy;
   }
-  const PairList& c = w_.pairs;
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    const auto i = c.i[k], j = c.j[k];
-    if (p.asleep[i] == kLeftDomain || p.asleep[j] == kLeftDomain) continue;  // out of the model
-    const ContactParams& law = w_.contactLawFor(c.bond[k]);
-    const double overlap = p.radius[i] + p.radius[j] - std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
-    if (overlap > 0) e.contact += normalSpringEnergy(overlap, law);
-    e.contact += 0.5 * law.tangential_stiffness * c.spring[k] * c.spring[k];
-  }
-  if (w_.tool.shape) {
-    const ContactParams& tl = w_.tool.contact;
-    for (const auto i : w_.tool.candidates) {
-      const double overlap =
-          p.radius[i] - w_.tool.shape->proximity(Vec2(p.x[i], p.y[i]) - w_.tool.position).distance;
-      if (overlap > 0) e.contact += normalSpringEnergy(overlap, tl);
-      e.contact += 0.5 * tl.tangential_stiffness * w_.tool.spring[i] * w_.tool.spring[i];
-    }
-  }
+  e.contact = withContactLaw(contact_law_, [&](auto law) { return contactEnergy<decltype(law)>(); });
   const BoundaryAnchors& a = w_.boundary;
   for (std::size_t k = 0; k < a.size(); ++k) {
     const std::int32_t i = a.disc[k];

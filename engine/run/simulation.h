@@ -153,6 +153,7 @@ class Simulation {
   void addDeferred(const std::vector<Term>& terms, std::int32_t first, std::int32_t last);
   void sizeToolTerms();
   void toolChunk(int t, int threads);
+  template <class Law>
   void toolContact(std::size_t ci);
   void sumToolTerms();
   int toolSummingThread(int threads) const;
@@ -178,7 +179,7 @@ class Simulation {
   long contactChunkStart(int t, int threads) const;  // the first (awake) pair of thread t
   void contactChunk(int t, int threads);
   struct SharedContactTerm;
-  template <bool kCracks, bool kPartial, bool kStress, class PairAt, class Owns>
+  template <class Law, bool kCracks, bool kPartial, bool kStress, class PairAt, class Owns>
   double contactLoop(long lo, long hi, PairAt pair, Owns owns, std::vector<SharedContactTerm>& deferred);
   void gatherAndKickRange(long lo, long hi, bool kick, bool waiting_terms);  // awake positions
   template <bool partial, bool kStress>
@@ -189,6 +190,8 @@ class Simulation {
   void forcesInRegion(int t, int threads, bool kick);
   void finishForces();
   void checkInvariants();
+  template <class Law>
+  double contactEnergy() const;  // J, for energy()
   void computeForces(bool kick);  // with a parallel region of its own (the constructor's call)
   void computeForcesInPlace();    // computeForces(false) with no time passing
   void sizeThreadScratch();
@@ -217,6 +220,9 @@ class Simulation {
 
   World& w_;
   SimulationParams params_;
+  // The composition of contact laws the loops are compiled for, chosen once from the World's
+  // (engine/laws/contact_laws.h: withContactLaw).
+  ContactLawChoice contact_law_;
   double time_ = 0;
   long steps_ = 0;
   long list_builds_ = 0;

@@ -3,9 +3,48 @@
 #include <algorithm>
 #include <cmath>
 
-namespace chipdem {
+#include "engine/laws/contact_laws.h"
 
-CriticalStep criticalTimeStep(const World& w, int contact_coordination) {
+namespace chipdem {
+namespace {
+
+// The largest normal and tangential dF/d(delta) of a kind of contact, N/m.
+struct ContactStiffness {
+  double normal, tangential;
+};
+
+// Of the disc-disc contacts: the scene's law (hertz: at the largest overlap allowed, where
+// delta / R* = f min(r_i, r_j) (r_i + r_j) / (r_i r_j) <= 2 f for any two radii) or the crack
+// faces' linear springs, whichever is stiffer.
+ContactStiffness stiffestDiscContact(const World& w, double max_overlap_fraction) {
+  const ContactParams& c = w.particle_contact;
+  ContactStiffness s = withContactLaw(w.contact_law, [&](auto law) {
+    using Law = decltype(law);
+    return ContactStiffness{Law::NormalPart::stiffestTangent(c, 2 * max_overlap_fraction),
+                            Law::TangentialPart::stiffness(c)};
+  });
+  for (const ContactParams& crack : w.crack_contact) {
+    s.normal = std::max(s.normal, CrackFaceNormal::stiffestTangent(crack, 2 * max_overlap_fraction));
+    s.tangential = std::max(s.tangential, crack.tangential_stiffness);
+  }
+  return s;
+}
+
+// Of the tool's contact: a disc on a flat face, R* = r, delta / R* <= f.
+ContactStiffness stiffestToolContact(const World& w, double max_overlap_fraction) {
+  const ContactParams& t = w.tool.contact;
+  return withContactLaw(w.contact_law, [&](auto law) {
+    using Law = decltype(law);
+    return ContactStiffness{Law::NormalPart::stiffestTangent(t, max_overlap_fraction),
+                            Law::TangentialPart::stiffness(t)};
+  });
+}
+
+}  // namespace
+
+CriticalStep criticalTimeStep(const World& w, int contact_coordination, double max_overlap_fraction) {
+  const ContactStiffness contact = stiffestDiscContact(w, max_overlap_fraction);
+  const ContactStiffness tool = stiffestToolContact(w, max_overlap_fraction);
   const ParticleArrays& p = w.particles;
   const BondArrays& b = w.bonds;
   CriticalStep out{0, 0, -1};
@@ -34,17 +73,11 @@ CriticalStep criticalTimeStep(const World& w, int contact_coordination) {
       damp_t += tau * bond_t;
       damp_r += tau * bond_r;
     }
-    ContactParams c = w.particle_contact;  // the stiffest of the contact laws in use
-    for (const ContactParams& crack : w.crack_contact) {
-      c.normal_stiffness = std::max(c.normal_stiffness, crack.normal_stiffness);
-      c.tangential_stiffness = std::max(c.tangential_stiffness, crack.tangential_stiffness);
-    }
-    row_t += contact_coordination * 2 * (c.normal_stiffness + c.tangential_stiffness) / m;
-    row_r += contact_coordination * 2 * c.tangential_stiffness * r * r / inertia;
+    row_t += contact_coordination * 2 * (contact.normal + contact.tangential) / m;
+    row_r += contact_coordination * 2 * contact.tangential * r * r / inertia;
     if (w.tool.shape) {
-      const ContactParams& t = w.tool.contact;
-      row_t += (t.normal_stiffness + t.tangential_stiffness) / m;
-      row_r += t.tangential_stiffness * r * r / inertia;
+      row_t += (tool.normal + tool.tangential) / m;
+      row_r += tool.tangential * r * r / inertia;
     }
     // A damped mode of frequency omega and ratio zeta = c / (2 omega) is stable for
     // dt <= (2 / omega) (sqrt(1 + zeta^2) - zeta); bound omega^2 and c by the row sums.

@@ -12,7 +12,11 @@ struct CriticalStep {
 
 // Bound on the highest eigenfrequency from Gershgorin's theorem on M^-1/2 K M^-1/2, rows for
 // translation and rotation of each free particle: bonds as built, plus `contact_coordination`
-// unbonded contacts at the particle-particle stiffness and one tool contact.
-CriticalStep criticalTimeStep(const World& world, int contact_coordination = 6);
+// unbonded contacts at the particle-particle stiffness and one tool contact. A contact law
+// whose stiffness grows with the overlap (hertz) counts at the largest overlap the run allows,
+// max_overlap_fraction of the smaller radius (numerics.max_overlap_fraction: the run stops
+// beyond it), so the bound holds at every overlap the run meets.
+CriticalStep criticalTimeStep(const World& world, int contact_coordination = 6,
+                              double max_overlap_fraction = 1.0);
 
 }  // namespace chipdem

@@ -43,7 +43,9 @@ void Simulation::toolChunk(int t, int threads) {
   if (!w_.tool.shape || w_.tool.candidates.empty()) return;
   long lo, hi;
   toolCandidateChunk(t, threads, lo, hi);
-  for (long ci = lo; ci < hi; ++ci) toolContact(static_cast<std::size_t>(ci));
+  withContactLaw(contact_law_, [&](auto law) {
+    for (long ci = lo; ci < hi; ++ci) toolContact<decltype(law)>(static_cast<std::size_t>(ci));
+  });
 }
 
 // The thread with the most candidates (the first of equals) adds the tool's sums: the terms
@@ -62,8 +64,9 @@ int Simulation::toolSummingThread(int threads) const {
   return best;
 }
 
-// Candidate ci's contact with the tool: its force, torque and lever for the gather, and its
-// terms of the tool's sums.
+// Candidate ci's contact with the tool under the contact law Law (the tool's faces flat:
+// R* = r): its force, torque and lever for the gather, and its terms of the tool's sums.
+template <class Law>
 void Simulation::toolContact(std::size_t ci) {
   ToolState& tool = w_.tool;
   const ParticleArrays& p = w_.particles;
@@ -77,7 +80,7 @@ void Simulation::toolContact(std::size_t ci) {
   if (overlap <= 0) {
     tool.candidate_touching[ci] = 0;
     // The spring's stored energy is lost to friction when the contact opens.
-    terms.friction[ci] = 0.5 * law.tangential_stiffness * tool.spring[i] * tool.spring[i];
+    terms.friction[ci] = Law::springEnergy(tool.spring[i], law);
     tool.spring[i] = 0;
     return;
   }
@@ -85,8 +88,10 @@ void Simulation::toolContact(std::size_t ci) {
   const Vec2 nrm = prox.normal, tan = perp(nrm);
   const double arm = p.radius[i] - overlap;  // contact point on the tool's surface
   const Vec2 v_rel = Vec2(p.vx[i], p.vy[i]) - p.omega[i] * arm * tan - tool.velocity;
-  const NormalResult fn = LinearDashpotNormal::evaluate({overlap, -v_rel.dot(nrm), p.mass[i]}, law);
-  const TangentialResult ft = IncrementalCoulombTangential::evaluate(tool.spring[i], {v_rel.dot(tan), fn.force, dt}, law);
+  const NormalContact contact{overlap, -v_rel.dot(nrm), Law::dashpot(false, p.mass[i], law), 1 / p.radius[i]};
+  const ContactForces forces = Law::evaluate(false, contact, tool.spring[i], v_rel.dot(tan), dt, law);
+  const NormalResult& fn = forces.normal;
+  const TangentialResult& ft = forces.tangential;
   tool.spring[i] = ft.spring;
   const Vec2 f = fn.force * nrm + ft.force * tan;
   tool.candidate_touching[ci] = 1;  // added to the disc's force by the gather

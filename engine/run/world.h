@@ -50,6 +50,9 @@ struct World {
   PairList pairs;
   ToolState tool;
   ContactParams particle_contact;
+  // The contact law's parts (engine/laws/contact_laws.h), from the scene's contacts.*_law: for
+  // the disc-disc contacts and the tool's; crack faces keep the linear law's bilinear spring.
+  ContactLawChoice contact_law;
   // Crack faces: a pair whose bond has broken touches with that bond's axial stiffness (or the
   // particle contact's, if stiffer), so a bond that fails in compression hands its compression
   // energy on to the contact instead of releasing a disc pair deep in overlap.

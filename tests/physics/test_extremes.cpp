@@ -165,6 +165,8 @@ INSTANTIATE_TEST_SUITE_P(
         Extreme{"theta_0", {"specimen.fibre_orientation_deg=0"}},
         Extreme{"theta_0_1", {"specimen.fibre_orientation_deg=0.1"}},
         Extreme{"speed_100", {"cut.cutting_speed_m_per_s=100"}},
+        // The hertz normal law on the disc-disc and the tool's contacts (engine/laws/hertz_normal.h).
+        Extreme{"hertz_normal_law", {"contacts.normal_law=hertz"}},
         // Fibre/matrix stiffness ratio 1000 (230 / 0.23 GPa) with the preset's failure strains:
         // the compressive strengths scaled by 0.23 / E of their type (matrix 4 GPa, interface
         // 11.42), the hashin-matrix Y_T and S12 (80.15, 90.24 MPa, the lamina's transverse

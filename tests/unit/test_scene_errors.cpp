@@ -142,7 +142,9 @@ TEST(SceneErrors, UnknownLawNames) {
   EXPECT_CONTAINS(bond, "bonds.law = \"bean\"");
   EXPECT_CONTAINS(bond, "did you mean \"beam\"?");
   EXPECT_CONTAINS(bond, "one of \"beam\"");
-  EXPECT_CONTAINS(loadFileError("normal.toml", "[contacts]\nnormal_law = \"hertz\"\n"), "one of \"linear-dashpot\"");
+  const std::string normal = loadFileError("normal.toml", "[contacts]\nnormal_law = \"herz\"\n");
+  EXPECT_CONTAINS(normal, "one of \"linear-dashpot\", \"hertz\"");
+  EXPECT_CONTAINS(normal, "did you mean \"hertz\"?");
   EXPECT_CONTAINS(loadFileError("tangential.toml", "[contacts]\ntangential_law = \"coulomb\"\n"), "one of \"incremental-coulomb\"");
   EXPECT_CONTAINS(loadFileError("cohesive.toml", "[contacts]\ncohesive_law = \"jkr\"\n"), "one of \"none\"");
 }

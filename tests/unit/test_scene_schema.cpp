@@ -209,7 +209,7 @@ TEST(SceneSchema, LawNamesComeFromTheLawRegistry) {
   EXPECT_EQ(findSceneKey("contacts.tangential_law")->allowed_names(), tangentialContactLawNames());
   EXPECT_EQ(findSceneKey("contacts.cohesive_law")->allowed_names(), cohesiveContactLawNames());
   EXPECT_EQ(bondLawNames(), std::vector<std::string>{"beam"});
-  EXPECT_EQ(normalContactLawNames(), std::vector<std::string>{"linear-dashpot"});
+  EXPECT_EQ(normalContactLawNames(), (std::vector<std::string>{"linear-dashpot", "hertz"}));
   EXPECT_EQ(tangentialContactLawNames(), std::vector<std::string>{"incremental-coulomb"});
   EXPECT_EQ(cohesiveContactLawNames(), std::vector<std::string>{"none"});
 }
