@@ -156,7 +156,7 @@ SceneStyle cameraStyle() {
   return s;
 }
 
-SceneStyle falseColourStyle() {
+SceneStyle falseColorStyle() {
   SceneStyle s;
   s.background[0] = 0.10; s.background[1] = 0.11; s.background[2] = 0.13;
   s.tool[0] = 0.72; s.tool[1] = 0.74; s.tool[2] = 0.78;
@@ -187,15 +187,15 @@ const std::vector<ColorMode>& colorModes() {
        false, cameraStyle(), cameraColors},
       {"material",
        "fibre (blue), matrix (sand), clamped (grey), broken fibre-matrix interface (red)", false,
-       falseColourStyle(), materialColors},
+       falseColorStyle(), materialColors},
       {"damage", "share of each particle's initial bonds that are broken, 0..1", true,
-       falseColourStyle(), damageColors},
-      {"velocity", "particle speed |v| in m/s (scale 0..2 v_c)", true, falseColourStyle(),
+       falseColorStyle(), damageColors},
+      {"velocity", "particle speed |v| in m/s (scale 0..2 v_c)", true, falseColorStyle(),
        velocityColors},
       {"stress",
        "largest normal stress among the particle's intact bonds in MPa (stress_MPa; blue "
        "compression, red tension)",
-       true, falseColourStyle(), stressColors},
+       true, falseColorStyle(), stressColors},
   };
   return modes;
 }

@@ -15,10 +15,10 @@ namespace chipdem::render {
 
 vtkSmartPointer<vtkPolyData> particlesToPolyData(const io::RunStatic& run,
                                                  const io::FrameState& frame,
-                                                 const std::vector<Rgb8>& colours,
+                                                 const std::vector<Rgb8>& colors,
                                                  vtkSmartPointer<vtkPolyData> out) {
   const vtkIdType n = static_cast<vtkIdType>(run.particleCount());
-  if (frame.position_m.size() != run.particleCount() || colours.size() != run.particleCount())
+  if (frame.position_m.size() != run.particleCount() || colors.size() != run.particleCount())
     throw std::invalid_argument("frame " + std::to_string(frame.index) + " has " +
                                 std::to_string(frame.position_m.size()) + " positions for " +
                                 std::to_string(run.particleCount()) + " particles");
@@ -41,10 +41,10 @@ vtkSmartPointer<vtkPolyData> particlesToPolyData(const io::RunStatic& run,
     radius = r;
   }
   radius->SetNumberOfTuples(n);
-  auto* rgb = vtkUnsignedCharArray::SafeDownCast(out->GetPointData()->GetArray(kColourArrayName));
+  auto* rgb = vtkUnsignedCharArray::SafeDownCast(out->GetPointData()->GetArray(kColorArrayName));
   if (!rgb) {
     auto c = vtkSmartPointer<vtkUnsignedCharArray>::New();
-    c->SetName(kColourArrayName);
+    c->SetName(kColorArrayName);
     c->SetNumberOfComponents(3);
     out->GetPointData()->SetScalars(c);
     rgb = c;
@@ -58,7 +58,7 @@ vtkSmartPointer<vtkPolyData> particlesToPolyData(const io::RunStatic& run,
     xyz[3 * i + 1] = static_cast<float>(p[1] * kMetresToRenderUnits);
     xyz[3 * i + 2] = 0.f;
     rp[i] = static_cast<float>(run.radius_m[static_cast<std::size_t>(i)] * kMetresToRenderUnits);
-    const Rgb8& c = colours[static_cast<std::size_t>(i)];
+    const Rgb8& c = colors[static_cast<std::size_t>(i)];
     cp[3 * i] = c.r;
     cp[3 * i + 1] = c.g;
     cp[3 * i + 2] = c.b;

@@ -14,14 +14,14 @@ namespace chipdem::render {
 
 inline constexpr double kMetresToRenderUnits = 1e6;  // render units are um
 inline constexpr const char* kRadiusArrayName = "radius_um";
-inline constexpr const char* kColourArrayName = "rgb";
+inline constexpr const char* kColorArrayName = "rgb";
 
 // Points at disc centres with a "radius_um" float array (splat scale) and an "rgb" uchar[3]
 // array set as the point scalars. Reuses `out` (allocated when null) so a renderer can update
 // its data in place from frame to frame.
 vtkSmartPointer<vtkPolyData> particlesToPolyData(const io::RunStatic& run,
                                                  const io::FrameState& frame,
-                                                 const std::vector<Rgb8>& colours,
+                                                 const std::vector<Rgb8>& colors,
                                                  vtkSmartPointer<vtkPolyData> out = nullptr);
 
 // Tool silhouette: /tool/outline_m translated by the frame's tool position, triangulated into a

@@ -121,8 +121,8 @@ vtkSmartPointer<vtkImageData> FrameRenderer::render(const io::RunStatic& run,
                            std::to_string(frame.position_m.size()) + " positions for " +
                            std::to_string(run.particleCount()) + " particles");
   ColorInput in{run, frame, m.bonds, m.opt.scalar_range};
-  ColorResult colours = m.mode->colorize(in);
-  m.particles = particlesToPolyData(run, frame, colours.rgb, m.particles);
+  ColorResult colors = m.mode->colorize(in);
+  m.particles = particlesToPolyData(run, frame, colors.rgb, m.particles);
   m.splats->SetInputData(m.particles);
 
   if (run.tool_outline_m.size() >= 3) {
@@ -140,7 +140,7 @@ vtkSmartPointer<vtkImageData> FrameRenderer::render(const io::RunStatic& run,
   cam->SetParallelScale(view.height_um / 2);
   cam->SetClippingRange(900, 1100);
   if (m.overlays)
-    m.overlays->update(frame, view, m.opt.width_px, m.opt.height_px, *m.mode, colours.legend);
+    m.overlays->update(frame, view, m.opt.width_px, m.opt.height_px, *m.mode, colors.legend);
   return m.window.renderToImage();
 }
 

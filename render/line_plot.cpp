@@ -159,15 +159,15 @@ vtkSmartPointer<vtkImageData> LinePlot::render(int w, int h) const {
   chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
 
-  std::size_t colourIndex = 0;
-  auto nextColour = [&](const std::optional<Rgb8>& c) {
-    return c ? *c : kPalette[colourIndex++ % (sizeof kPalette / sizeof kPalette[0])];
+  std::size_t colorIndex = 0;
+  auto nextColor = [&](const std::optional<Rgb8>& c) {
+    return c ? *c : kPalette[colorIndex++ % (sizeof kPalette / sizeof kPalette[0])];
   };
   // vtkPlot keeps a pointer to its table: keep them alive until rendered.
   std::vector<vtkSmartPointer<vtkTable>> tables;
 
   for (const PlotBand& b : bands_) {
-    const Rgb8 c = b.colour ? *b.colour : Rgb8{120, 120, 120};
+    const Rgb8 c = b.color ? *b.color : Rgb8{120, 120, 120};
     auto t = vtkSmartPointer<vtkTable>::New();
     for (const char* n : {"x", "low", "high"}) {
       auto a = vtkSmartPointer<vtkDoubleArray>::New();
@@ -202,7 +202,7 @@ vtkSmartPointer<vtkImageData> LinePlot::render(int w, int h) const {
   }
 
   for (const PlotSeries& s : series_) {
-    const Rgb8 c = nextColour(s.colour);
+    const Rgb8 c = nextColor(s.color);
     auto t = makeTable(s.x, s.y, x_title_, s.name);
     tables.push_back(t);
     if (s.style != PlotSeries::Style::kPoints) {

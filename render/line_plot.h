@@ -22,7 +22,7 @@ struct PlotSeries {
   std::vector<double> x, y;
   std::vector<double> y_error;  // empty, or one half-width per point (drawn as error bars)
   Style style = Style::kLine;
-  std::optional<Rgb8> colour;   // default: the plot's palette, in order
+  std::optional<Rgb8> color;   // default: the plot's palette, in order
   float line_width = 2.0f;
   std::vector<std::string> point_labels;  // empty, or one text per point, drawn beside it
   Marker marker = Marker::kCircle;        // of kPoints and kLineAndPoints
@@ -35,7 +35,7 @@ struct PlotBand {
   std::string name;
   double x_from = 0, x_to = 0, y_low = 0, y_high = 0;
   std::optional<double> centre_line_y;
-  std::optional<Rgb8> colour;
+  std::optional<Rgb8> color;
 };
 
 class LinePlot {

@@ -122,11 +122,11 @@ void Overlays::update(const io::FrameState& frame, const ViewWindow& view, int w
   impl_->barText->SetDisplayPosition(2 * margin, 2 * margin + static_cast<int>(thick / umPerPx) + 2);
 
   if (legendData && mode.has_legend) {
-    const int nColours = 256;
-    impl_->lut->SetNumberOfTableValues(nColours);
+    const int nColors = 256;
+    impl_->lut->SetNumberOfTableValues(nColors);
     impl_->lut->SetRange(legendData->min, legendData->max);
-    for (int i = 0; i < nColours; ++i) {
-      Rgb8 c = legendData->map(i / double(nColours - 1));
+    for (int i = 0; i < nColors; ++i) {
+      Rgb8 c = legendData->map(i / double(nColors - 1));
       impl_->lut->SetTableValue(i, c.r / 255.0, c.g / 255.0, c.b / 255.0, 1.0);
     }
     impl_->lut->Build();

@@ -48,7 +48,7 @@ render::LinePlot paretoPlot(const std::vector<AccuracyRow>& rows, const std::str
   }
   render::PlotSeries front;
   front.name = "Pareto front";
-  front.colour = render::Rgb8{90, 90, 90};
+  front.color = render::Rgb8{90, 90, 90};
   front.line_width = 1.0f;
   for (std::size_t i : paretoFront(rows, group_id, measure)) {
     front.x.push_back(costOf(rows[i], measure));

@@ -19,7 +19,7 @@ class CompareInputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The render tests' thresholded-error limit (tests/render/test_support.h kImageDiffThreshold).
+// The render tests' thresholded-error limit (tests/render/render_test_support.h kImageDiffThreshold).
 inline constexpr double kDefaultImageThreshold = 0.5;
 inline constexpr double kDefaultForceRtol = 0.02;
 // Relative tolerance on the frame times of REF and NEW.

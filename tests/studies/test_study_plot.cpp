@@ -1,7 +1,7 @@
 // The study plots: which parameters get a plot, the curves per combination, and an image-diff
 // regression test. Simulation results change as the engine's physics is tuned, so the regression
 // image is made from fixed synthetic summary rows, not from a run (the smoke study's own plots are
-// checked for existence in study_end_to_end_test.cpp).
+// checked for existence in test_study_end_to_end.cpp).
 #include <gtest/gtest.h>
 
 #include <vtkImageData.h>

@@ -9,7 +9,7 @@
 #include <fstream>
 
 #include "engine/io/run_reader.h"
-#include "test_support.h"
+#include "render_test_support.h"
 
 namespace chipdem::io {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "test_support.h"
+#include "render_test_support.h"
 
 namespace chipdem::render {
 namespace {

@@ -1,4 +1,4 @@
-#include "test_support.h"
+#include "render_test_support.h"
 
 #include <hdf5.h>
 #include <vtkImageData.h>

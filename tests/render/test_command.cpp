@@ -14,7 +14,7 @@
 #include "app/exit_codes.h"
 #include "render/movie_writer.h"
 #include "render/render_run.h"
-#include "test_support.h"
+#include "render_test_support.h"
 
 namespace chipdem::render {
 namespace {
@@ -166,8 +166,8 @@ TEST(RenderCommand, RunWithNoFrames) {
   EXPECT_FALSE(fs::exists(o.movie_path));
 }
 
-TEST(RenderCommand, UnknownColourModeListsValidOnes) {
-  auto o = smallOptions(freshDir("cmd_colour"));
+TEST(RenderCommand, UnknownColorModeListsValidOnes) {
+  auto o = smallOptions(freshDir("cmd_color"));
   o.render.color_mode = "rainbow";
   Result r = run(runFile(), o);
   EXPECT_EQ(r.code, app::kExitBadInput);

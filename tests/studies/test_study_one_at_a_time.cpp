@@ -1,6 +1,6 @@
 // combine = "one-at-a-time": the case list (base point, each knob's other values, crossed axes
 // as a grid), the ids, each case's scene (the errors of `base` / `reference` are with the other
-// study errors in study_parse_test.cpp).
+// study errors in test_study_parse.cpp).
 #include <gtest/gtest.h>
 
 #include <string>

@@ -9,7 +9,7 @@
 #include "render/frame_renderer.h"
 #include "render/line_plot.h"
 #include "render/run_plots.h"
-#include "test_support.h"
+#include "render_test_support.h"
 
 namespace chipdem::render {
 namespace {
@@ -29,9 +29,9 @@ vtkSmartPointer<vtkImageData> renderScene(const std::string& mode, const io::Fra
   return r.render(testScene().run, frame);
 }
 
-class ColourModeImage : public ::testing::TestWithParam<std::string> {};
+class ColorModeImage : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(ColourModeImage, MatchesBaseline) {
+TEST_P(ColorModeImage, MatchesBaseline) {
   auto img = renderScene(GetParam(), testScene().frame);
   ASSERT_EQ(img->GetDimensions()[0], kW);
   ASSERT_EQ(img->GetDimensions()[1], kH);
@@ -39,11 +39,11 @@ TEST_P(ColourModeImage, MatchesBaseline) {
   EXPECT_TRUE(cmp.same) << cmp.message;
 }
 
-INSTANTIATE_TEST_SUITE_P(AllModes, ColourModeImage,
+INSTANTIATE_TEST_SUITE_P(AllModes, ColorModeImage,
                          ::testing::Values("camera", "material", "damage", "velocity", "stress"),
                          [](const auto& info) { return info.param; });
 
-TEST(ColourModeRegistry, EveryModeIsTestedAndDocumented) {
+TEST(ColorModeRegistry, EveryModeIsTestedAndDocumented) {
   ASSERT_EQ(colorModes().size(), 5u);
   for (const auto& m : colorModes()) {
     EXPECT_FALSE(m.description.empty()) << m.name;
@@ -138,7 +138,7 @@ TEST(ImageCompare, DetectsOneMovedParticle) {
   EXPECT_LE(same, testing::kImageDiffThreshold);
 }
 
-TEST(ImageCompare, DetectsOneChangedColour) {
+TEST(ImageCompare, DetectsOneChangedColor) {
   const auto base = renderScene("material", testScene().frame);
   // Recolour one matrix particle (in view, away from the crack) as broken-interface red.
   SyntheticRun s = testScene();
@@ -168,8 +168,8 @@ TEST(ImageCompare, DetectsOneChangedColour) {
   vtkSmartPointer<vtkImageData> diff;
   const double err = testing::imageError(changed, base, &diff);
   if (err <= testing::kImageDiffThreshold) {
-    writePng(changed, testing::outputDir() + "/changed_colour.rendered.png");
-    writePng(diff, testing::outputDir() + "/changed_colour.diff.png");
+    writePng(changed, testing::outputDir() + "/changed_color.rendered.png");
+    writePng(diff, testing::outputDir() + "/changed_color.diff.png");
   }
   EXPECT_GT(err, testing::kImageDiffThreshold) << "particle " << pick;
   std::cout << "thresholded error for one recoloured particle: " << err << '\n';
