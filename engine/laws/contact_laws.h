@@ -1,6 +1,6 @@
 #pragma once
 // The contact laws the engine knows, part by part: the one place where a law is added (its
-// own header beside these, and one entry in its list). The registry (registry.cpp), the scene's
+// own header beside these, its #include and one entry in its list below). The registry (registry.cpp), the scene's
 // allowed names (contacts.normal_law, ...) and `chipdem run --list-models` read these lists. A
 // run picks one law of each list by name, once (World::contact_law), and withContactLaw calls
 // the loop compiled for that composition (ComposedContactLaw).
