@@ -18,7 +18,7 @@ CommandAction registerRenderCommand(CLI::App& app) {
   auto a = std::make_shared<Args>();
   CLI::App* sub = app.add_subcommand(
       "render", "render stored frames of a run as PNG images (and a movie) off-screen");
-  sub->add_option("run", a->run, "run file (run.h5)");
+  sub->add_option("run", a->run, "run file (run.h5; REQUIRED, except with --list-colors)");
   sub->add_option("--out", a->out, "output folder for frame_NNNNNN.png");
   sub->add_option("--frames", a->frames, "all, K, or first:last[:step] (inclusive)")
       ->capture_default_str();

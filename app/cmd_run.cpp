@@ -267,7 +267,7 @@ CommandAction registerRunCommand(CLI::App& app) {
   CLI::App* run = app.add_subcommand("run", "Run a cutting scene and write DIR/run.h5");
   run->add_option("scene", args->scene_file, "Scene file (TOML); the embedded default when omitted")
       ->check(CLI::ExistingFile);
-  run->add_option("--out,-o", args->out_dir, "Output folder");
+  run->add_option("--out,-o", args->out_dir, "Output folder (REQUIRED, except with --resume, --print-scene or --list-models)");
   run->add_option("--resume", args->resume_dir,
                   "Continue the run in DIR from DIR/checkpoint.h5 (written periodically and on Ctrl-C)");
   run->add_option("--set", args->sets, "Override a scene key: key=value (repeatable)");

@@ -58,6 +58,7 @@ void forEachArray(World& w, SimulationState& s, RunLoopState& r, F&& f) {
   f("failures/tool_dy", b.failed_tool_dy);
   f("bonds/peak_failure_index", b.peak_failure_index);
   f("bonds/damage", b.damage); f("bonds/crush_damage", b.crush_damage);
+  f("bonds/face_set", b.face_set);
   PairList& c = w.pairs;
   f("pairs/i", c.i); f("pairs/j", c.j); f("pairs/bond", c.bond); f("pairs/spring", c.spring);
   f("pairs/offset", c.offset); f("pairs/incidence", c.incidence);
@@ -299,7 +300,8 @@ void readCheckpointState(const std::string& path, World& w, SimulationState& s,
   for (const std::size_t size : {b.failed_mode.size(), b.failed_time.size(), b.failed_axial_stress.size(),
                                  b.failed_bending_stress.size(), b.failed_damage.size(), b.failed_tool_dx.size(), b.failed_tool_dy.size()})
     if (size != b.failed_bond.size()) bad(path, "inconsistent failure list");
-  if (b.damage.size() != m || b.crush_damage.size() != m || b.peak_failure_index.size() != m)
+  if (b.damage.size() != m || b.crush_damage.size() != m || b.face_set.size() != m ||
+      b.peak_failure_index.size() != m)
     bad(path, "inconsistent bond damage");
   for (const auto k : b.failed_bond)
     if (k < 0 || static_cast<std::size_t>(k) >= m || !b.broken[k]) bad(path, "failed bond out of range or intact");

@@ -17,7 +17,7 @@ namespace chipdem {
 // phase (it adds them to the discs' sums), the failures (bond, mode, time) as a list, no
 // intact-bonded pairs in the pair list; 5: the outflow account; 6: bond damage and the
 // fracture account by part; 7: the absorbing sides' dissipation
-inline constexpr long kCheckpointFormatVersion = 7;
+inline constexpr long kCheckpointFormatVersion = 8;
 
 // A checkpoint that cannot be used: missing, truncated, corrupted, from another scene or
 // another version. The message names the file.

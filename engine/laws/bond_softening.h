@@ -86,6 +86,12 @@ inline double mixedModeToughness(const BeamSection& s, double mode_II_share) {
   return s.fracture_energy_mode_I + (s.fracture_energy_mode_II - s.fracture_energy_mode_I) * weight;
 }
 
+// Whether the damage softens (lambda_f > 1) rather than rupturing brittle at the strength: G A
+// above the undamaged energy U0 / lambda^2 at the strength.
+inline bool softens(double index, double undamaged_energy, double toughness_area) {
+  return undamaged_energy > 0 && toughness_area * index * index > undamaged_energy;
+}
+
 // One damage variable's growth in an evaluation.
 struct DamageGrowth {
   double damage = 0;       // after, in [0, 1]; 1: ruptured

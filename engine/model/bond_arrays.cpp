@@ -36,6 +36,7 @@ std::size_t BondArrays::add(std::int32_t a, std::int32_t b, BondType t, double l
   peak_failure_index.push_back(0.0);
   damage.push_back(0.0);
   crush_damage.push_back(0.0);
+  face_set.push_back(0.0);
   return i.size() - 1;
 }
 

@@ -56,8 +56,9 @@ struct BondArrays {
   };
   StaggeredVector<std::int32_t> rest_geometry;  // by bond
   std::vector<RestGeometry> rest_geometries;    // the distinct ones
-  // Not 0 once failed (irreversible): kBrokenCrushed when the section crushed (its faces touch
-  // with World::crushed_contact), else kBroken.
+  // Not 0 once failed (irreversible): kBrokenCrushed when the section had crush damage (its faces
+  // touch with World::crushed_contact from face_set on), else kBroken (a crack, or a brittle
+  // crush, whose faces hand on its force as a crack's do).
   static constexpr std::uint8_t kBroken = 1, kBrokenCrushed = 2;
   StaggeredVector<std::uint8_t> broken;
   // The failures in the order they happened (by step, then by bond): few bonds break, so the
@@ -79,6 +80,12 @@ struct BondArrays {
   StaggeredVector<double> peak_failure_index;
   StaggeredVector<double> damage;
   StaggeredVector<double> crush_damage;
+  // The faces of a section broken with crush damage touch from this overlap on, m (the contact
+  // loop subtracts it from the discs' overlap): the overlap at rupture less the force the
+  // section still carried over the faces' stiffness, so they take it over without a jump (all
+  // of the overlap when it crushed by softening, at compressive stress 0). 0 for a bond without
+  // crush damage, and for a brittle crush, which hands on its force as a crack does.
+  StaggeredVector<double> face_set;
   // Nothing per bond is written for the rest of the step: the bond phase adds its forces,
   // torques, damping and disc-stress terms straight into the discs' sums, and the frames
   // evaluate the bond stress again (engine/run/bond_state.h).

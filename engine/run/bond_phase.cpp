@@ -255,13 +255,24 @@ void Simulation::bondLoop(int t, int threads) {
       if (opening.ruptured || crushing.ruptured) {
         const BeamBondResult& e = energies();
         const FailureMode mode = crushing.ruptured && !opening.ruptured ? FailureMode::Compressive : f.mode;
-        b.broken[k] = mode == FailureMode::Compressive ? BondArrays::kBrokenCrushed : BondArrays::kBroken;
-        // What the damage left in the parts that did not rupture, less what the crack faces keep
-        // in contact (World::crack_contact, crushed_contact), is released with the bond.
+        // The share of its compressive stiffness the section had lost to crushing (all of it when
+        // it crushed by softening; none in a brittle crush, which hands on its force).
+        const bool crushed_softly =
+            mode == FailureMode::Compressive &&
+            softens(f.compression, e.crushable_energy, section.crushing_fracture_energy * c.area);
+        const double crushed_share = crushed_softly ? 1.0 : crushing.ruptured ? before.crushing : crushing.damage;
+        b.broken[k] = crushed_share > 0 ? BondArrays::kBrokenCrushed : BondArrays::kBroken;
+        // What the damage left in the parts that did not rupture, less what the faces keep in
+        // contact (World::crack_contact, crushed_contact), is released with the bond. Crushed
+        // faces take over the force the bond still carried, from their set on (BondArrays::face_set).
         const double stretch = blockInput(block, m).rel_position.norm() - block.rest_length[m];
-        const ContactParams& faces =
-            mode == FailureMode::Compressive ? w_.crushed_contact[type] : w_.crack_contact[type];
-        const double kept = stretch < 0 ? normalSpringEnergy(-stretch, faces) : 0.0;
+        const ContactParams& faces = crushed_share > 0 ? w_.crushed_contact[type] : w_.crack_contact[type];
+        if (crushed_share > 0 && stretch < 0) {
+          const double force_left = (1 - crushed_share) * c.axial_rigidity / block.rest_length[m] * -stretch;
+          b.face_set[k] = -stretch - (force_left > 0 ? force_left / faces.normal_stiffness : 0.0);
+        }
+        const double face_overlap = -stretch - b.face_set[k];
+        const double kept = face_overlap > 0 ? normalSpringEnergy(face_overlap, faces) : 0.0;
         const double left = (opening.ruptured ? 0.0 : (1 - opening.damage) * e.damageable_energy) +
                             (crushing.ruptured ? 0.0 : (1 - crushing.damage) * e.crushable_energy);
         const double bending = e.effective_max_normal_stress - e.effective_axial_stress;

@@ -75,6 +75,7 @@ double Simulation::contactLoop(long lo, long hi, PairAt pair, Owns owns,
   const double *omega = p.omega.data(), *radius = p.radius.data(), *dashpot = c.dashpot.data();
   const std::uint8_t* asleep = p.asleep.data();
   const std::int32_t *pi = c.i.data(), *pj = c.j.data(), *bond = c.bond.data();
+  const double* face_set = w_.bonds.face_set.data();
   double* spring = c.spring.data();
   double *fx = p.fx.data(), *fy = p.fy.data(), *torque = p.torque.data();
   double *damping = p.damping_dissipated.data(), *friction = p.friction_dissipated.data();
@@ -112,8 +113,11 @@ double Simulation::contactLoop(long lo, long hi, PairAt pair, Owns owns,
     const double share_i = j_awake ? 0.5 : 1.0, share_j = i_awake ? 0.5 : 1.0;
     const double dx = x[j] - x[i], dy = y[j] - y[i];
     const double ri = radius[i], rj = radius[j], reach = ri + rj;
+    // A broken bond's faces touch from their set on (BondArrays::face_set; 0 for all others).
+    const double set = kCracks && bond[k] >= 0 ? face_set[bond[k]] : 0.0;
+    const double touch = reach - set;
     const double dist_sq = dx * dx + dy * dy;
-    if (dist_sq >= reach * reach) {
+    if (dist_sq >= touch * touch) {
       if (kStress) pair_fx[k] = pair_fy[k] = 0;
       // Separation releases the tangential spring.
       if (spring[k] != 0) {
@@ -126,7 +130,8 @@ double Simulation::contactLoop(long lo, long hi, PairAt pair, Owns owns,
     }
     const ContactParams& law = lawOf(k);
     const double dist = std::sqrt(dist_sq), inv_dist = 1 / dist;
-    const double overlap = reach - dist;
+    const double overlap = reach - dist;  // the discs' (the lever arms' and the bound's)
+    const double face_overlap = overlap - set;  // the faces'
     // Normal n from i to j and tangent t = perp(n), in scalars (one division).
     const double nx = dx * inv_dist, ny = dy * inv_dist, tx = -ny, ty = nx;
     // Contact point mid-overlap: lever arms sum to the centre distance, so the pair's torques
@@ -135,7 +140,7 @@ double Simulation::contactLoop(long lo, long hi, PairAt pair, Owns owns,
     const double spin = omega[j] * arm_j + omega[i] * arm_i;
     const double vrx = (vx[j] - vx[i]) - spin * tx, vry = (vy[j] - vy[i]) - spin * ty;
     // Curvature 1/R*: for a law that ignores it the division is dead code, left out.
-    const NormalContact contact{overlap, -(vrx * nx + vry * ny), dashpot[k], reach / (ri * rj)};
+    const NormalContact contact{face_overlap, -(vrx * nx + vry * ny), dashpot[k], reach / (ri * rj)};
     const ContactForces forces =
         Law::evaluate(kCracks && bond[k] >= 0, contact, spring[k], vrx * tx + vry * ty, dt, law);
     const NormalResult& fn = forces.normal;

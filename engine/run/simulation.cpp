@@ -844,7 +844,8 @@ double Simulation::contactEnergy() const {
     if (p.asleep[i] == kLeftDomain || p.asleep[j] == kLeftDomain) continue;  // out of the model
     const ContactParams& law = w_.contactLawFor(c.bond[k]);
     const double ri = p.radius[i], rj = p.radius[j];
-    const double overlap = ri + rj - std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
+    const double set = c.bond[k] >= 0 ? w_.bonds.face_set[c.bond[k]] : 0.0;
+    const double overlap = ri + rj - set - std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
     if (overlap > 0) e += Law::normalEnergy(c.bond[k] >= 0, overlap, (ri + rj) / (ri * rj), law);
     e += Law::springEnergy(c.spring[k], law);
   }

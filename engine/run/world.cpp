@@ -75,19 +75,13 @@ void World::deriveCrackContacts() {
       c.tangential_stiffness = ratio * c.normal_stiffness;
     }
     crack_contact[t] = c;
-    // A section crushed by softening ruptures with its compressive stress at 0, at the overlap
-    // 2 G_crush / sigma_C of a proportional crush (bond_softening.h): its faces carry nothing up
-    // to there (the crushed material's set), then as a crack face. A brittle crush (G A at most
-    // the energy at the strength) hands on its force as a crack does.
+    // A section broken with crush damage: its faces take over the force it still carried from
+    // their set on (BondArrays::face_set, per bond, as the overlap at rupture differs with the
+    // path), as stiff as a crack face beyond its knee, so the compacted material does not
+    // interpenetrate. (A brittle crush hands on its force as a crack does: its faces are crack
+    // faces.)
     crushed_contact[t] = c;
-    if (length > 0 && s.compressive_strength > 0) {
-      const double onset_energy_per_area =
-          0.5 * s.compressive_strength * s.compressive_strength / s.youngs_modulus * length;
-      if (s.crushing_fracture_energy > onset_energy_per_area) {
-        crushed_contact[t].soft_normal_stiffness = 0;
-        crushed_contact[t].knee_overlap = 2 * s.crushing_fracture_energy / s.compressive_strength;
-      }
-    }
+    crushed_contact[t].knee_overlap = 0;
   }
 }
 

@@ -214,6 +214,31 @@ TEST(Softening, CrushingSoftensWithItsOwnEnergy) {
   EXPECT_LT(f.released, 1e-3 * f.crushing);
 }
 
+// The crushed faces take over at compressive stress 0 from the overlap the section crushed at:
+// no force jump and no energy made at rupture, then the faces' stiffness on the further overlap.
+TEST(Softening, CrushedFacesTakeOverFromTheirSetWithoutAJump) {
+  BeamSection s = fibreSection(1000);
+  s.crushing_fracture_energy = 600;
+  PrescribedPair pair = prescribed(s, Vec2(-kSpeed, 0));
+  pair.world.particle_contact.normal_stiffness = 10 * s.youngs_modulus * s.area() / kD;
+  pair.world.particle_contact.tangential_stiffness = 0.5 * pair.world.particle_contact.normal_stiffness;
+  pair.world.deriveCrackContacts();
+  Simulation sim(pair.world, pair.params);
+  runToRupture(pair, sim);
+  ASSERT_EQ(pair.world.bonds.broken[0], BondArrays::kBrokenCrushed);
+  const double set = pair.world.bonds.face_set[0];
+  EXPECT_NEAR(set, -pair.stretch(), 1e-12);  // the overlap at rupture
+  EXPECT_GE(sim.fracture().released, -1e-9 * sim.fracture().crushing);
+  const double k = pair.world.crushed_contact[0].normal_stiffness;
+  for (int n = 1; n <= 20; ++n) {
+    sim.step();
+    const double face_overlap = -pair.stretch() - set;  // one step of travel each
+    EXPECT_NEAR(face_overlap, n * kSpeed * kStep, 1e-3 * kSpeed * kStep);
+    // The faces' normal force alone (the dashpot's is a constant share of it at this speed).
+    EXPECT_LE(-pair.axialForce(), 1.5 * k * face_overlap + 2 * pair.world.pairs.dashpot[0] * kSpeed) << n;
+  }
+}
+
 TEST(Softening, BendingIsNotCrushing) {
   // Symmetric bending to twice the compressive strength on the compressed side: the tension
   // side fails first (softening), the section never crushes.

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "engine/io/run_reader.h"
-#include "test_support.h"
+#include "render_test_support.h"
 
 namespace chipdem::io {
 namespace {
