@@ -57,7 +57,7 @@ struct World {
   // particle contact's, if stiffer), so a bond that fails in compression hands its compression
   // energy on to the contact instead of releasing a disc pair deep in overlap.
   std::array<ContactParams, kBondTypeCount> crack_contact{};
-  // Faces of a section crushed by softening (deriveCrackContacts).
+  // Faces of a section broken with crush damage, from BondArrays::face_set on (deriveCrackContacts).
   std::array<ContactParams, kBondTypeCount> crushed_contact{};
   double thickness = 0;  // out-of-plane thickness, m
   // Dashpots and springs of the absorbing sides (engine/specimen/absorbing_boundary.h).

@@ -214,6 +214,37 @@ TEST(Softening, CrushingSoftensWithItsOwnEnergy) {
   EXPECT_LT(f.released, 1e-3 * f.crushing);
 }
 
+// A section partly crushed, then broken by sliding while still compressed: its faces take over
+// the compressive force it still carried (not the intact bond's), and store no more than it had.
+TEST(Softening, APartlyCrushedSectionBrokenBySlidingHandsOnItsOwnForce) {
+  BeamSection s = fibreSection(10);  // breaks by sliding soon after its shear strength
+  s.crushing_fracture_energy = 600;  // crushes fully at an overlap of 0.49 um
+  PrescribedPair pair = prescribed(s, Vec2(-kSpeed, 0));
+  pair.world.particle_contact.normal_stiffness = 10 * s.youngs_modulus * s.area() / kD;
+  pair.world.particle_contact.tangential_stiffness = 0.5 * pair.world.particle_contact.normal_stiffness;
+  pair.world.deriveCrackContacts();
+  Simulation sim(pair.world, pair.params);
+  while (pair.stretch() > -0.25e-6) sim.step();
+  ASSERT_GT(pair.world.bonds.crush_damage[0], 0.1);
+  ASSERT_FALSE(pair.world.bonds.broken[0]);
+  pair.world.particles.vx[1] = 0;  // hold the overlap, slide across
+  pair.world.particles.vy[1] = kSpeed;
+  double bond_force = 0;
+  while (!pair.world.bonds.broken[0] && sim.steps() < 400000) {
+    bond_force = pair.axialForce();
+    sim.step();
+  }
+  ASSERT_EQ(pair.world.bonds.broken[0], BondArrays::kBrokenCrushed);
+  EXPECT_NE(pair.world.bonds.failureMode(0), FailureMode::Compressive);
+  const double overlap = -pair.stretch(), set = pair.world.bonds.face_set[0];
+  EXPECT_GT(set, 0);
+  EXPECT_LT(set, overlap);
+  EXPECT_GE(sim.fracture().released, 0.0);
+  sim.step();
+  // The faces' push along x within 5 % of the bond's last (the step's slide and the dashpot).
+  EXPECT_NEAR(pair.axialForce(), bond_force, 0.05 * std::abs(bond_force));
+}
+
 // The crushed faces take over at compressive stress 0 from the overlap the section crushed at:
 // no force jump and no energy made at rupture, then the faces' stiffness on the further overlap.
 TEST(Softening, CrushedFacesTakeOverFromTheirSetWithoutAJump) {
