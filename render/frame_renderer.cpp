@@ -10,7 +10,10 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -57,6 +60,7 @@ struct FrameRenderer::Impl {
   vtkSmartPointer<vtkPolyDataMapper> toolMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   vtkSmartPointer<vtkActor> toolActor = vtkSmartPointer<vtkActor>::New();
   std::unique_ptr<Overlays> overlays;
+  vtkSmartPointer<vtkTextActor> label;
 
   explicit Impl(const RenderOptions& o) : opt(o), window(o.width_px, o.height_px) {}
 };
@@ -105,6 +109,23 @@ FrameRenderer::FrameRenderer(const RenderOptions& options)
   cam->ParallelProjectionOn();
   cam->SetViewUp(0, 1, 0);
   if (m.opt.overlays) m.overlays = std::make_unique<Overlays>(m.ren);
+  if (!m.opt.label.empty()) {
+    // White on red, centred, below the time and force lines: no colour mode hides it.
+    m.label = vtkSmartPointer<vtkTextActor>::New();
+    m.label->SetInput((" " + m.opt.label + " ").c_str());
+    vtkTextProperty* p = m.label->GetTextProperty();
+    p->SetFontFamilyToArial();
+    p->SetFontSize(std::max(9, m.opt.height_px / 24));
+    p->SetBold(true);
+    p->SetColor(1.0, 1.0, 1.0);
+    p->SetBackgroundColor(0.75, 0.05, 0.05);
+    p->SetBackgroundOpacity(0.85);
+    p->SetJustificationToCentered();
+    p->SetVerticalJustificationToTop();
+    m.label->SetDisplayPosition(m.opt.width_px / 2, m.opt.height_px - std::max(4, m.opt.height_px / 60) -
+                                                        std::max(9, m.opt.height_px / 28) * 3 / 2);
+    m.ren->AddActor2D(m.label);
+  }
 }
 
 FrameRenderer::~FrameRenderer() = default;

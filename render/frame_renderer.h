@@ -31,6 +31,9 @@ struct RenderOptions {
   FramingOptions framing;
   // Fixed scalar range for quantitative modes (steady colours over a movie); else automatic.
   std::optional<std::pair<double, double>> scalar_range;
+  // Drawn across the top of every frame, overlays or not, when not empty (an incomplete run:
+  // incompleteRunLabel in run_plots.h).
+  std::string label;
 };
 
 class FrameRenderer {

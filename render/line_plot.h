@@ -5,6 +5,7 @@
 // shaded bands, axis titles with units, PNG and CSV output.
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <vtkSmartPointer.h>
@@ -51,6 +52,11 @@ class LinePlot {
   // then not drawn by VTK, so callers leave them out.
   LinePlot& setLogScale(bool x, bool y);
 
+  const std::string& title() const { return title_; }
+  LinePlot& setTitle(std::string title) {
+    title_ = std::move(title);
+    return *this;
+  }
   const std::vector<PlotSeries>& series() const { return series_; }
   const std::vector<PlotBand>& bands() const { return bands_; }
 

@@ -135,7 +135,9 @@ RenderRunResult renderRunFrames(const std::string& path, const RenderRunOptions&
   }
 
   const auto bonds = reader.readBonds();
-  FrameRenderer renderer(opt.render);
+  RenderOptions render = opt.render;
+  if (render.label.empty()) render.label = incompleteRunLabel(reader);
+  FrameRenderer renderer(render);
   if (bonds) renderer.setBonds(&*bonds);
   RenderRunResult result;
   const auto written = [&](const std::string& file) {
@@ -191,7 +193,8 @@ static void warnIfIncomplete(const std::string& path, const std::string& command
   const std::string why = whyIncomplete(path);
   if (!why.empty())
     err << "chipdem " << command << ": warning: " << path << " is an incomplete run: " << why
-        << "; what follows shows the part written\n";
+        << "; what follows shows the part written, labelled \"" << incompleteRunLabel(io::RunReader(path))
+        << "\"\n";
 }
 
 int renderCommand(const std::string& path, const RenderRunOptions& opt, std::ostream& out,

@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <algorithm>
@@ -88,6 +89,27 @@ LinePlot failureCensusPlot(const io::FailureCensus& f, double bin_um) {
   return p;
 }
 
+std::string incompleteRunLabel(const io::RunReader& run) {
+  const auto summary = run.readSummary();
+  if (summary && summary->status != "interrupted") return "";
+  double t_s = summary ? summary->simulated_time_s : 0;
+  bool known = summary && t_s > 0;
+  if (!known) {
+    const io::ForceSeries forces = run.readForces();
+    if (forces.size() > 0) {
+      t_s = forces.time_s.back();
+      known = true;
+    }
+  }
+  char buf[96];
+  const char* how = summary ? "interrupted" : "killed";
+  if (known)
+    std::snprintf(buf, sizeof buf, "incomplete run: %s at t = %.2f us", how, t_s * 1e6);
+  else
+    std::snprintf(buf, sizeof buf, "incomplete run: %s before its first force sample", how);
+  return buf;
+}
+
 std::vector<std::string> writeRunPlots(const io::RunReader& run, const std::string& out_dir,
                                        int w, int h) {
   namespace fs = std::filesystem;
@@ -95,11 +117,16 @@ std::vector<std::string> writeRunPlots(const io::RunReader& run, const std::stri
   const fs::path dir(out_dir);
   const io::ForceSeries forces = run.readForces();
   const auto summary = run.readSummary();
+  const std::string label = incompleteRunLabel(run);
+  const auto titled = [&](LinePlot p) {
+    if (!label.empty()) p.setTitle(p.title() + "  [" + label + "]");
+    return p;
+  };
   if (forces.size() > 0) {
     const double cut_mm = run.staticData().geometry.cut_length_m * 1e3;
     const double from = steadyStateStartFraction(run.staticData()) * cut_mm;
     const bool haveStats = summary && summary->status == "completed";
-    LinePlot p = forcePlot(forces, haveStats ? &*summary : nullptr, from, cut_mm);
+    LinePlot p = titled(forcePlot(forces, haveStats ? &*summary : nullptr, from, cut_mm));
     p.writePng((dir / "forces.png").string(), w, h);
     written.push_back((dir / "forces.png").string());
     // CSV with the series and the time column, plus the steady-state statistics as comments.
@@ -107,6 +134,7 @@ std::vector<std::string> writeRunPlots(const io::RunReader& run, const std::stri
     std::ofstream out(csv);
     if (!out) throw std::runtime_error(csv.string() + ": cannot write CSV");
     out << std::setprecision(10);
+    if (!label.empty()) out << "# " << label << '\n';
     if (haveStats)
       out << "# steady state from " << from << " mm: mean_F_c_N_per_mm=" << summary->mean_F_c_N_per_mm
           << " std_F_c_N_per_mm=" << summary->std_F_c_N_per_mm
@@ -120,14 +148,14 @@ std::vector<std::string> writeRunPlots(const io::RunReader& run, const std::stri
     written.push_back(csv.string());
   }
   if (const auto census = run.readFailures(); census && census->size() > 0) {
-    failureCensusPlot(*census, 10).writePng((dir / "failures.png").string(), w, h);
+    titled(failureCensusPlot(*census, 10)).writePng((dir / "failures.png").string(), w, h);
     written.push_back((dir / "failures.png").string());
   }
   const io::ToolContour contour = run.readToolContour();
   if (contour.size() > 0) {
-    contourPressurePlot(contour).writePng((dir / "tool_contour_pressure.png").string(), w, h);
+    titled(contourPressurePlot(contour)).writePng((dir / "tool_contour_pressure.png").string(), w, h);
     written.push_back((dir / "tool_contour_pressure.png").string());
-    contourAbrasionPlot(contour).writePng((dir / "tool_contour_abrasion.png").string(), w, h);
+    titled(contourAbrasionPlot(contour)).writePng((dir / "tool_contour_abrasion.png").string(), w, h);
     written.push_back((dir / "tool_contour_abrasion.png").string());
     const fs::path csv = dir / "tool_contour.csv";
     std::ofstream out(csv);

@@ -25,8 +25,15 @@ LinePlot contourAbrasionPlot(const io::ToolContour& contour);
 // bins of bin_um (the outflow cuts left out).
 LinePlot failureCensusPlot(const io::FailureCensus& census, double bin_um);
 
+// The label of an incomplete run, drawn on its frames and in its plots' titles: "incomplete
+// run: killed at t = 3.20 us" (no /summary: the process was killed), "incomplete run:
+// interrupted at t = ..." (status interrupted); the time is the last force sample's (the
+// summary's for an interrupted run). Empty for a completed or failed run.
+std::string incompleteRunLabel(const io::RunReader& run);
+
 // Writes forces.png/.csv, failures.png, tool_contour_pressure.png, tool_contour_abrasion.png and
 // tool_contour.csv into out_dir (skipping series the file lacks); returns the files written.
+// An incomplete run's label (above) ends every plot's title.
 std::vector<std::string> writeRunPlots(const io::RunReader& run, const std::string& out_dir,
                                        int width_px = 960, int height_px = 540);
 

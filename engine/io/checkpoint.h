@@ -16,8 +16,9 @@ namespace chipdem {
 // 2: sleep flags, active particle-steps; 3: disc stress; 4: no per-bond outputs of the bond
 // phase (it adds them to the discs' sums), the failures (bond, mode, time) as a list, no
 // intact-bonded pairs in the pair list; 5: the outflow account; 6: bond damage and the
-// fracture account by part; 7: the absorbing sides' dissipation
-inline constexpr long kCheckpointFormatVersion = 8;
+// fracture account by part; 7: the absorbing sides' dissipation; 8: crushed faces' set;
+// 9: HDF5's 1.8 object format (checksummed metadata), chunked datasets with Fletcher32 checksums
+inline constexpr long kCheckpointFormatVersion = 9;
 
 // A checkpoint that cannot be used: missing, truncated, corrupted, from another scene or
 // another version. The message names the file.

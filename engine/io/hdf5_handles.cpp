@@ -1,5 +1,6 @@
 #include "engine/io/hdf5_handles.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <functional>
@@ -24,6 +25,12 @@ Handle stringType(std::size_t length) {
 }
 
 }  // namespace
+
+Handle fileAccess() {
+  Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "create file access properties"), H5Pclose);
+  check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18), "select the file format", "1.8");
+  return fapl;
+}
 
 Handle createGroup(hid_t parent, const std::string& name) {
   return Handle(check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
@@ -81,8 +88,20 @@ void writeDataset(hid_t parent, const std::string& name, const T* data, std::siz
   const hsize_t dims[2] = {size / columns, columns};
   Handle space(check(H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr), "create dataspace"),
                H5Sclose);
+  // Chunked with a Fletcher32 checksum per chunk, so that a damaged chunk fails its read
+  // instead of reading as other numbers. Chunks of at most kChunkBytes; an empty dataset has
+  // no chunk (HDF5 needs chunk dimensions >= 1 within the dataset's fixed size).
+  Handle props(check(H5Pcreate(H5P_DATASET_CREATE), "create properties"), H5Pclose);
+  if (size != 0) {
+    const std::size_t row_bytes = columns * sizeof(T);
+    const hsize_t rows = dims[0];
+    const hsize_t chunk_rows = std::max<hsize_t>(1, std::min<hsize_t>(rows, kChunkBytes / row_bytes));
+    const hsize_t chunk[2] = {chunk_rows, columns};
+    check(H5Pset_chunk(props, columns == 1 ? 1 : 2, chunk), "set the chunks of", name);
+    check(H5Pset_fletcher32(props), "set the checksum of", name);
+  }
   Handle d(check(H5Dcreate2(parent, name.c_str(), nativeType<T>(), space, H5P_DEFAULT,
-                            H5P_DEFAULT, H5P_DEFAULT),
+                            props, H5P_DEFAULT),
                  "create dataset " + name),
            H5Dclose);
   if (size != 0)
@@ -98,6 +117,7 @@ void createExtendible(hid_t parent, const std::string& name) {
   Handle space(check(H5Screate_simple(1, dims, max_dims), "create dataspace"), H5Sclose);
   Handle props(check(H5Pcreate(H5P_DATASET_CREATE), "create properties"), H5Pclose);
   H5Pset_chunk(props, 1, chunk);
+  check(H5Pset_fletcher32(props), "set the checksum of", name);
   Handle d(check(H5Dcreate2(parent, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, props,
                             H5P_DEFAULT),
                  "create dataset " + name),

@@ -42,12 +42,21 @@ inline void check(herr_t status, const char* what, const std::string& name) {
   if (status < 0) throw IoError(std::string("HDF5: cannot ") + what + " " + name);
 }
 
+// File access properties for the files chipdem writes: HDF5's 1.8 object format, whose
+// metadata (object headers, link and attribute indices) carry checksums, so that damaged
+// metadata fails to read instead of reading as "missing".
+Handle fileAccess();
+// Largest chunk of a dataset written by writeDataset (each chunk carries its Fletcher32 checksum).
+inline constexpr std::size_t kChunkBytes = std::size_t(1) << 20;
+
 Handle createGroup(hid_t parent, const std::string& name);
 void writeAttribute(hid_t obj, const std::string& name, double value);
 void writeAttribute(hid_t obj, const std::string& name, long value);
 void writeAttribute(hid_t obj, const std::string& name, const std::string& value);
 void writeAttribute(hid_t obj, const std::string& name, const std::vector<double>& values);
 void writeString(hid_t parent, const std::string& name, const std::string& value);
+// Chunked (at most kChunkBytes a chunk) with a Fletcher32 checksum per chunk; an empty one is
+// contiguous.
 template <class T>
 void writeDataset(hid_t parent, const std::string& name, const T* data, std::size_t size,
                   std::size_t columns = 1);
@@ -56,7 +65,7 @@ void writeDataset(hid_t parent, const std::string& name, const std::vector<T, Al
                   std::size_t columns = 1) {
   writeDataset(parent, name, data.data(), data.size(), columns);
 }
-// 1-D extendible f64 dataset, chunked; appendDoubles grows it.
+// 1-D extendible f64 dataset, chunked, with Fletcher32 checksums; appendDoubles grows it.
 void createExtendible(hid_t parent, const std::string& name);
 void appendDoubles(hid_t parent, const std::string& name, const std::vector<double>& values);
 // Sets the length of a 1-D extendible dataset (shrinks it on resume).

@@ -61,19 +61,40 @@ struct SilenceHdf5Errors {
   ~SilenceHdf5Errors() { H5Eset_auto2(H5E_DEFAULT, func, data); }
 };
 
-bool linkExists(hid_t loc, const std::string& name) {
+// 1 present, 0 absent, -1 HDF5 could not tell (damaged metadata: a checksum that does not
+// match, an index that does not parse).
+int linkExists(hid_t loc, const std::string& name) {
   // Check every component so that "a/b" does not fail when "a" is missing.
   std::size_t pos = 0;
   if (!name.empty() && name[0] == '/') pos = 1;
   while (true) {
     std::size_t next = name.find('/', pos);
     std::string prefix = name.substr(0, next);
-    if (!prefix.empty() && prefix != "/" && H5Lexists(loc, prefix.c_str(), H5P_DEFAULT) <= 0)
-      return false;
-    if (next == std::string::npos) return true;
+    if (!prefix.empty() && prefix != "/") {
+      const htri_t e = H5Lexists(loc, prefix.c_str(), H5P_DEFAULT);
+      if (e < 0) return -1;
+      if (e == 0) return 0;
+    }
+    if (next == std::string::npos) return 1;
     pos = next + 1;
   }
 }
+
+// Whether a dataset's chunks carry Fletcher32 checksums (files of format_version 2).
+bool hasChecksum(hid_t dset) {
+  const hid_t dcpl = H5Dget_create_plist(dset);
+  if (dcpl < 0) return false;
+  unsigned flags = 0;
+  std::size_t n = 0;
+  char name[16];
+  const bool has = H5Pget_filter_by_id2(dcpl, H5Z_FILTER_FLETCHER32, &flags, &n, nullptr,
+                                        sizeof name, name, nullptr) >= 0;
+  H5Pclose(dcpl);
+  return has;
+}
+
+constexpr const char* kDamagedMetadata =
+    "damaged: HDF5 cannot read its metadata (a checksum does not match, or an index is corrupt)";
 
 }  // namespace
 
@@ -85,13 +106,23 @@ struct RunReader::Impl {
     throw RunFileError(path, object, what);
   }
 
-  bool exists(const std::string& name) const { return linkExists(file.get(), name); }
+  bool exists(const std::string& name) const {
+    const int e = linkExists(file.get(), name);
+    if (e < 0) fail(name, kDamagedMetadata);
+    return e > 0;
+  }
 
   Handle openDataset(const std::string& name) const {
     if (!exists(name)) fail(name, "dataset missing");
     Handle d(H5Dopen2(file.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
-    if (!d.valid()) fail(name, "cannot open dataset");
+    if (!d.valid()) fail(name, "cannot open dataset (damaged: its header does not read)");
     return d;
+  }
+
+  [[noreturn]] void failRead(hid_t dset, const std::string& name) const {
+    if (hasChecksum(dset))
+      fail(name, "damaged: its data does not match its Fletcher32 checksum (or does not decode)");
+    fail(name, "cannot read dataset (damaged?)");
   }
 
   std::vector<hsize_t> dims(hid_t dset, const std::string& name) const {
@@ -118,10 +149,20 @@ struct RunReader::Impl {
     std::size_t rows = static_cast<std::size_t>(shape[0]);
     if (expectedRows != static_cast<std::size_t>(-1) && rows != expectedRows)
       fail(name, "has " + std::to_string(rows) + " rows, expected " + std::to_string(expectedRows));
+    Handle ftype(H5Dget_type(d.get()), H5Tclose);
+    const H5T_class_t type_class = H5Tget_class(ftype.get());
+    if (type_class != H5T_INTEGER && type_class != H5T_FLOAT) fail(name, "not a numeric dataset");
+    // chipdem writes every value it declares: a shape larger than what the file stores is a
+    // damaged header (and would ask for memory the file never held).
+    const double needed = double(rows) * double(columns == 0 ? 1 : columns) * double(H5Tget_size(ftype.get()));
+    const double stored = double(H5Dget_storage_size(d.get()));
+    if (needed > stored)
+      fail(name, "damaged: its shape needs " + std::to_string(static_cast<unsigned long long>(needed)) +
+                     " bytes, the file stores " + std::to_string(static_cast<unsigned long long>(stored)));
     std::vector<T> out(rows * (columns == 0 ? 1 : columns));
     if (!out.empty() &&
         H5Dread(d.get(), memType, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-      fail(name, "cannot read dataset");
+      failRead(d.get(), name);
     return out;
   }
 
@@ -133,7 +174,9 @@ struct RunReader::Impl {
   }
 
   Handle openAttr(hid_t obj, const std::string& objName, const std::string& attr) const {
-    if (H5Aexists(obj, attr.c_str()) <= 0) fail(objName + "@" + attr, "attribute missing");
+    const htri_t e = H5Aexists(obj, attr.c_str());
+    if (e < 0) fail(objName + "@" + attr, kDamagedMetadata);
+    if (e == 0) fail(objName + "@" + attr, "attribute missing");
     Handle a(H5Aopen(obj, attr.c_str(), H5P_DEFAULT), H5Aclose);
     if (!a.valid()) fail(objName + "@" + attr, "cannot open attribute");
     return a;
@@ -159,7 +202,9 @@ struct RunReader::Impl {
     return readAttrArray<long long>(obj, objName, attr, H5T_NATIVE_LLONG).front();
   }
   bool hasAttr(hid_t obj, const std::string& attr) const {
-    return H5Aexists(obj, attr.c_str()) > 0;
+    const htri_t e = H5Aexists(obj, attr.c_str());
+    if (e < 0) fail("@" + attr, kDamagedMetadata);
+    return e > 0;
   }
 
   // Reads a string attribute stored either as variable- or fixed-length string.
@@ -206,7 +251,7 @@ struct RunReader::Impl {
   Handle openGroup(const std::string& name) const {
     if (!exists(name)) fail(name, "group missing");
     Handle g(H5Gopen2(file.get(), name.c_str(), H5P_DEFAULT), H5Gclose);
-    if (!g.valid()) fail(name, "cannot open group");
+    if (!g.valid()) fail(name, "cannot open group (damaged: its header does not read)");
     return g;
   }
 };
@@ -251,10 +296,11 @@ RunReader::RunReader(const std::string& path) : path_(path), impl_(std::make_uni
                        "not a chipdem run file (format is \"" + format + "\", expected \"chipdem-run\")");
   static_.path = path;
   static_.format_version = static_cast<int>(impl_->attrInt(f, "/", "format_version"));
-  if (static_.format_version != 1)
+  // 2 is 1's layout with checksummed metadata and chunks (docs/run-h5-format.md).
+  if (static_.format_version != 1 && static_.format_version != 2)
     throw RunFileError(path, "/@format_version",
                        "unsupported format_version " + std::to_string(static_.format_version) +
-                           " (this reader knows 1)");
+                           " (this reader knows 1 and 2)");
   if (impl_->hasAttr(f, "program_version"))
     static_.program_version = impl_->attrString(f, "/", "program_version");
 
@@ -370,8 +416,9 @@ ToolPath RunReader::readToolPath() const {
   ToolPath p;
   if (!impl_->exists("/tool/time_s")) return p;
   p.time_s = impl_->readArray<double>("/tool/time_s", H5T_NATIVE_DOUBLE, 0);
-  const auto x = impl_->readArray<double>("/tool/position_x_m", H5T_NATIVE_DOUBLE, 0);
-  const auto y = impl_->readArray<double>("/tool/position_y_m", H5T_NATIVE_DOUBLE, 0);
+  const std::size_t t = p.time_s.size();
+  const auto x = impl_->readArray<double>("/tool/position_x_m", H5T_NATIVE_DOUBLE, 0, t);
+  const auto y = impl_->readArray<double>("/tool/position_y_m", H5T_NATIVE_DOUBLE, 0, t);
   p.position_m.reserve(x.size());
   for (std::size_t k = 0; k < x.size(); ++k) p.position_m.push_back({x[k], y[k]});
   return p;

@@ -36,7 +36,7 @@ const char* kEnergySeries[] = {"time_s", "kinetic_J_per_mm", "bond_J_per_mm", "c
 
 RunWriter::RunWriter(const std::string& path) : path_(path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors surface as IoError, not stderr dumps
-  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, h5::fileAccess());
   if (id < 0) throw h5::IoError("cannot create " + path + " (is the folder writable?)");
   file_ = Handle(id, H5Fclose);
 }
@@ -130,7 +130,7 @@ RunWriter::RunWriter(const std::string& path, const Resume& r) : path_(path) {
     Handle old(old_id, H5Fclose);
     // Check everything first: a refused resume leaves the file as it was.
     checkResumable(old, path, r);
-    const hid_t new_id = H5Fcreate(rebuilt.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t new_id = H5Fcreate(rebuilt.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, h5::fileAccess());
     if (new_id < 0) throw h5::IoError("cannot create " + rebuilt + " (is the folder writable?)");
     Handle fresh(new_id, H5Fclose);
     try {
@@ -146,7 +146,7 @@ RunWriter::RunWriter(const std::string& path, const Resume& r) : path_(path) {
     std::remove(rebuilt.c_str());
     throw h5::IoError("cannot replace " + path + " with " + rebuilt + " (is the folder writable?)");
   }
-  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, h5::fileAccess());
   if (id < 0) throw h5::IoError("cannot open " + path + " for appending");
   file_ = Handle(id, H5Fclose);
   frames_ = r.frames;
@@ -161,7 +161,7 @@ void RunWriter::writeStatic(const SceneRecord& scene, const CuttingSetup& setup,
   const CuttingGeometry& g = setup.geometry;
   per_mm_ = 1e-3 / g.thickness;
   writeAttribute(file_, "format", std::string("chipdem-run"));
-  writeAttribute(file_, "format_version", 1L);
+  writeAttribute(file_, "format_version", kRunFormatVersion);
   writeAttribute(file_, "program_version", std::string(CHIPDEM_VERSION));
   {
     Handle s = h5::createGroup(file_, "scene");

@@ -10,6 +10,10 @@
 
 namespace chipdem {
 
+// run.h5's format_version: 2 is 1's layout written in HDF5's 1.8 object format (checksummed
+// metadata) with every dataset chunked and a Fletcher32 checksum per chunk.
+inline constexpr long kRunFormatVersion = 2;
+
 struct SceneRecord {
   std::string resolved_toml, source, preset;
 };

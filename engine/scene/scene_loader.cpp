@@ -100,12 +100,19 @@ void applyPreset(const PresetDefinition& preset, SceneSpec& spec, KeyOrigins& or
   applySceneTable(parseSceneToml(preset.toml_text, std::string("preset '") + preset.name + "'"), spec, origins);
 }
 
+// The embedded default, parsed once (a study loads every case's scene, the fuzzer millions).
+const toml::table& embeddedDefaultTable() {
+  static const toml::table table = parseSceneToml(kEmbeddedDefaultScene, kEmbeddedDefaultSceneOrigin);
+  return table;
+}
+
 }  // namespace
 
 LoadedScene loadSceneWithOrigins(const SceneSources& sources) {
-  const toml::table default_table = parseSceneToml(kEmbeddedDefaultScene, kEmbeddedDefaultSceneOrigin);
+  // The user's layers first: their syntax errors need nothing else.
   const std::optional<toml::table> user_table = userSceneTable(sources);
   const std::vector<SetOverride> overrides = parseOverrides(sources.overrides);
+  const toml::table& default_table = embeddedDefaultTable();
   const NamedPreset chosen = choosePreset(sources, overrides, user_table, default_table);
   const PresetDefinition& preset = knownPreset(chosen);
 
