@@ -27,11 +27,13 @@ add_test(NAME bench.performance_report
                  ${CMAKE_CURRENT_BINARY_DIR}/bench-performance-report)
 set_tests_properties(bench.performance_report PROPERTIES TIMEOUT 60 LABELS bench)
 
-# Fuzzing the scene parser and --set (libFuzzer from clang; bounded time). Found inputs that
-# broke something are kept in tests/fuzz/corpus/scene/ and replayed on every run.
+# Fuzzing the scene, study and --set parsers and the run.h5 reader (libFuzzer from clang,
+# seeded): 10^5 inputs per target. Found inputs that broke something are kept in
+# tests/fuzz/corpus/ and replayed on every run.
 find_program(CHIPDEM_CLANGXX clang++)
 if(CHIPDEM_CLANGXX)
   add_test(NAME fuzz.parsers
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run-fuzz.sh 12 ${PROJECT_BINARY_DIR}/fuzz)
-  set_tests_properties(fuzz.parsers PROPERTIES TIMEOUT 600 LABELS fuzz)
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run-fuzz.sh 100000 ${PROJECT_BINARY_DIR}/fuzz
+                   $<TARGET_FILE:chipdem>)
+  set_tests_properties(fuzz.parsers PROPERTIES TIMEOUT 900 LABELS "fuzz;faults")
 endif()

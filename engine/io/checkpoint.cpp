@@ -175,8 +175,7 @@ void writeCheckpoint(const std::string& path, const CheckpointHeader& header, co
   {
     Handle fapl(h5::check(H5Pcreate(H5P_FILE_ACCESS), "create file access properties"), H5Pclose);
     h5::check(H5Pset_fapl_core(fapl, 1 << 20, 0), "select the in-memory driver", tmp);
-    h5::check(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18), "select the file format", tmp);
-    const hid_t id = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    const hid_t id = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, h5::fileCreation(), fapl);
     if (id < 0) throw h5::IoError("cannot create the checkpoint image for " + path);
     Handle file(id, H5Fclose);
     h5::writeAttribute(file, "format", std::string(kFormat));

@@ -17,7 +17,7 @@ namespace chipdem {
 // phase (it adds them to the discs' sums), the failures (bond, mode, time) as a list, no
 // intact-bonded pairs in the pair list; 5: the outflow account; 6: bond damage and the
 // fracture account by part; 7: the absorbing sides' dissipation; 8: crushed faces' set;
-// 9: HDF5's 1.8 object format (checksummed metadata), chunked datasets with Fletcher32 checksums
+// 9: chunked datasets with Fletcher32 checksums
 inline constexpr long kCheckpointFormatVersion = 9;
 
 // A checkpoint that cannot be used: missing, truncated, corrupted, from another scene or

@@ -32,6 +32,14 @@ Handle fileAccess() {
   return fapl;
 }
 
+Handle fileCreation() {
+  Handle fcpl(check(H5Pcreate(H5P_FILE_CREATE), "create file creation properties"), H5Pclose);
+  // Chunk index nodes for 2 x 4 chunks: most datasets have one chunk, and a node sized for the
+  // default 64 would add 1.5 KB to each.
+  check(H5Pset_istore_k(fcpl, 4), "set the chunk index size of", "the file");
+  return fcpl;
+}
+
 Handle createGroup(hid_t parent, const std::string& name) {
   return Handle(check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                       "create group " + name),

@@ -46,6 +46,8 @@ inline void check(herr_t status, const char* what, const std::string& name) {
 // metadata (object headers, link and attribute indices) carry checksums, so that damaged
 // metadata fails to read instead of reading as "missing".
 Handle fileAccess();
+// File creation properties to go with it (a small chunk index: most datasets have one chunk).
+Handle fileCreation();
 // Largest chunk of a dataset written by writeDataset (each chunk carries its Fletcher32 checksum).
 inline constexpr std::size_t kChunkBytes = std::size_t(1) << 20;
 

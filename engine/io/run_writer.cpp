@@ -36,7 +36,7 @@ const char* kEnergySeries[] = {"time_s", "kinetic_J_per_mm", "bond_J_per_mm", "c
 
 RunWriter::RunWriter(const std::string& path) : path_(path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors surface as IoError, not stderr dumps
-  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, h5::fileAccess());
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, h5::fileCreation(), h5::fileAccess());
   if (id < 0) throw h5::IoError("cannot create " + path + " (is the folder writable?)");
   file_ = Handle(id, H5Fclose);
 }
@@ -130,7 +130,7 @@ RunWriter::RunWriter(const std::string& path, const Resume& r) : path_(path) {
     Handle old(old_id, H5Fclose);
     // Check everything first: a refused resume leaves the file as it was.
     checkResumable(old, path, r);
-    const hid_t new_id = H5Fcreate(rebuilt.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, h5::fileAccess());
+    const hid_t new_id = H5Fcreate(rebuilt.c_str(), H5F_ACC_TRUNC, h5::fileCreation(), h5::fileAccess());
     if (new_id < 0) throw h5::IoError("cannot create " + rebuilt + " (is the folder writable?)");
     Handle fresh(new_id, H5Fclose);
     try {

@@ -10,3 +10,14 @@ foreach(name ${CLI_TESTS})
                    ${CMAKE_CURRENT_BINARY_DIR}/${name})
   set_tests_properties(cli.${name} PROPERTIES TIMEOUT 300 LABELS cli)
 endforeach()
+
+# The fault campaign (scripts/kill_resume_trials.sh): run, render and study killed at 20 random
+# moments each, resumed or rerun, compared bit for bit with chipdem_run_digest (about 2 minutes).
+add_executable(chipdem_run_digest run_digest.cpp)
+target_link_libraries(chipdem_run_digest PRIVATE engine)
+if(CHIPDEM_BUILD_RENDER)
+  add_test(NAME cli.kill_campaign
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/kill_resume_trials.sh $<TARGET_FILE:chipdem>
+                   $<TARGET_FILE:chipdem_run_digest> ${CMAKE_CURRENT_BINARY_DIR}/kill_campaign 20 1)
+  set_tests_properties(cli.kill_campaign PROPERTIES TIMEOUT 600 LABELS "cli;faults")
+endif()

@@ -19,3 +19,12 @@ finish() {
   if [ "$failures" -eq 0 ]; then echo "all checks passed"; exit 0; fi
   echo "$failures check(s) failed"; exit 1
 }
+# expect_doc_shows FILE DOC: one of DOC's ```bash blocks is FILE's text, line for line
+expect_doc_shows() {
+  local file=$1 doc=$2 k
+  rm -rf "$WORK/doc_blocks" && mkdir -p "$WORK/doc_blocks"
+  awk -v dir="$WORK/doc_blocks" '/^```bash$/ { n++; on = 1; next } /^```$/ { on = 0; next }
+                                  on { print > (dir "/" n) }' "$doc"
+  for k in "$WORK"/doc_blocks/*; do cmp -s "$k" "$file" && return 0; done
+  fail "$doc does not show $file as it is (a \`\`\`bash block with its text)"
+}

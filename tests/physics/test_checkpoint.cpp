@@ -187,7 +187,11 @@ TEST(Checkpoint, DamagedCheckpointIsRefusedNamingTheFile) {
   auto rawOffset = [&](const char* dataset) {
     const hid_t file = H5Fopen(saved.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     const hid_t d = H5Dopen2(file, dataset, H5P_DEFAULT);
-    const haddr_t at = H5Dget_offset(d);
+    const hid_t space = H5Dget_space(d);
+    haddr_t at = HADDR_UNDEF;  // its first chunk's
+    hsize_t size = 0;
+    H5Dget_chunk_info(d, space, 0, nullptr, nullptr, &at, &size);
+    H5Sclose(space);
     H5Dclose(d);
     H5Fclose(file);
     EXPECT_NE(at, HADDR_UNDEF) << dataset;

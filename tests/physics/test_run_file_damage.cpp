@@ -52,8 +52,10 @@ haddr_t dataOffset(const std::string& path, const std::string& dataset) {
   const hid_t d = H5Dopen2(f, dataset.c_str(), H5P_DEFAULT);
   haddr_t addr = HADDR_UNDEF;
   hsize_t size = 0;
-  EXPECT_GE(H5Dget_chunk_info(d, H5S_ALL, 0, nullptr, nullptr, &addr, &size), 0) << dataset << " is not chunked";
+  const hid_t space = H5Dget_space(d);
+  EXPECT_GE(H5Dget_chunk_info(d, space, 0, nullptr, nullptr, &addr, &size), 0) << dataset << " is not chunked";
   EXPECT_GT(size, 64u);
+  H5Sclose(space);
   H5Dclose(d);
   H5Fclose(f);
   return addr;
@@ -103,9 +105,10 @@ TEST(DamagedRun, RunFileCarriesChecksumsAndItsFormatVersion) {
     std::size_t n = 0;
     char filter[16];
     const hid_t space = H5Dget_space(d);
-    if (H5Sget_simple_extent_npoints(space) > 0)
+    if (H5Sget_simple_extent_npoints(space) > 0) {
       EXPECT_GE(H5Pget_filter_by_id2(dcpl, H5Z_FILTER_FLETCHER32, &flags, &n, nullptr, sizeof filter, filter, nullptr), 0)
           << name << " has no Fletcher32 checksum";
+    }
     H5Sclose(space);
     H5Pclose(dcpl);
     H5Dclose(d);
