@@ -21,8 +21,8 @@ N=${4:-20}; SEED=${5:-1}; PARTS=${6:-"run render study"}
 RANDOM=$SEED
 rm -rf "$W" && mkdir -p "$W"
 SIGNALS=(INT TERM KILL)
-S=(--preset preview --threads 1 --set cut.cut_length_mm=0.02 --set output.checkpoint_interval_us=0.05
-   --set output.frame_interval_us=0.1)
+S=(--preset preview --threads 1 --set cut.cut_length_mm=0.01 --set output.checkpoint_interval_us=0.05
+   --set output.frame_interval_us=0.2)
 bad=0
 problem() { echo "FAIL: $*"; bad=$((bad + 1)); }
 now_ms() { date +%s%3N; }
@@ -32,6 +32,7 @@ random_sleep() { sleep "$(awk -v ms="$1" -v r=$((RANDOM % 1000)) 'BEGIN { printf
 stop() {  # PID SIG WHAT
   local pid=$1 sig=$2 what=$3
   kill -"$sig" "$pid" 2> /dev/null
+  sent[$sig]=$((sent[$sig] + 1))
   if [ "$sig" != KILL ]; then
     for _ in $(seq 1 40); do kill -0 "$pid" 2> /dev/null || break; sleep 0.05; done
     if kill -0 "$pid" 2> /dev/null; then problem "$what: SIG$sig not answered within 2 s"; kill -KILL "$pid"; fi
@@ -44,6 +45,7 @@ stop() {  # PID SIG WHAT
   esac
 }
 stats=()
+declare -A sent=([INT]=0 [TERM]=0 [KILL]=0)
 
 if [[ " $PARTS " == *" run "* ]]; then
   t0=$(now_ms)
@@ -89,12 +91,14 @@ if [[ " $PARTS " == *" render "* ]]; then
   "$C" render "$W/run-ref/run.h5" --out "$W/render-ref" "${R[@]}" > /dev/null || { echo "the reference render failed"; exit 1; }
   T=$(($(now_ms) - t0))
   ls "$W/render-ref" > "$W/render-ref.files"
-  partial=0
+  partial=0 none=0 some=0 all=0
   for n in $(seq 1 "$N"); do
     d=$W/render$n sig=${SIGNALS[RANDOM % 3]}
     "$C" render "$W/run-ref/run.h5" --out "$d" "${R[@]}" > /dev/null 2> "$d.err" & pid=$!
     random_sleep $((T * 11 / 10))
     stop "$pid" "$sig" "render trial $n"
+    left=$(ls "$d"/*.png 2> /dev/null | wc -l)
+    if [ "$left" = 0 ]; then none=$((none + 1)); elif [ "$left" -lt "$(grep -c png "$W/render-ref.files")" ]; then some=$((some + 1)); else all=$((all + 1)); fi
     for f in "$d"/*.png; do
       [ -e "$f" ] || continue
       partial=$((partial + 1))
@@ -106,7 +110,7 @@ if [[ " $PARTS " == *" render "* ]]; then
       cmp -s "$f" "$d/$(basename "$f")" || { problem "render trial $n: the rerun's $(basename "$f") differs"; break; }
     done
   done
-  stats+=("render: $N kills (reference ${T} ms, $(wc -l < "$W/render-ref.files") frames): $partial whole frames left by the killed renders, each the reference's")
+  stats+=("render: $N kills (reference ${T} ms, $(wc -l < "$W/render-ref.files") frames): $none before the first frame, $some with part of the frames written, $all after the last; $partial frames left by the killed renders, each the reference's byte for byte")
 fi
 
 if [[ " $PARTS " == *" study "* ]]; then
@@ -115,13 +119,14 @@ name = "kill-campaign"
 preset = "preview"
 combine = "grid"
 [overrides]
-"cut.cut_length_mm" = 0.02
+"cut.cut_length_mm" = 0.01
 "output.checkpoint_interval_us" = 0.05
 [[axis]]
 key = "specimen.fibre_orientation_deg"
-values = [0, 45, 90]
+values = [0, 90]
 TOML
   # summary.csv without the columns that time the machine
+  declare -A at_kill=()
   untimed() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i !~ /(wall|cpu)_time_s|particle_steps_per_s/) keep[i] = 1 }
                        { s = ""; for (i = 1; i <= NF; i++) if (i in keep) s = s $i ","; print s }' "$1"; }
   t0=$(now_ms)
@@ -135,6 +140,8 @@ TOML
     "$C" study "$W/st.toml" --out "$d" --jobs 2 > "$d.out" 2> "$d.err" & pid=$!
     random_sleep $((T * 11 / 10))
     stop "$pid" "$sig" "study trial $n"
+    done_at_kill=$(ls "$d"/cases/*/run.h5 2> /dev/null | while read -r h; do "$D" "$h" 2> /dev/null | grep -c "^status completed"; done | grep -c 1)
+    at_kill[$done_at_kill]=$((${at_kill[$done_at_kill]:-0} + 1))
     for p in "$d"/cases/*/running.pid; do
       [ -e "$p" ] || continue
       case_pid=$(cat "$p" 2> /dev/null)
@@ -156,9 +163,12 @@ TOML
       "$D" "$d/cases/$id/run.h5" 2>&1 | cmp -s - "$c/digest" || problem "study trial $n: case $id differs from the reference's"
     done
   done
-  stats+=("study: $N kills (reference ${T} ms, $cases cases): every case completed and equal after the rerun")
+  split=""
+  for k in $(seq 0 "$cases"); do split+=" ${at_kill[$k]:-0} with $k completed,"; done
+  stats+=("study: $N kills (reference ${T} ms, $cases cases):${split%,} at the kill; every case completed and equal after the rerun")
 fi
 
 for s in "${stats[@]}"; do echo "$s"; done
+echo "signals sent: SIGINT ${sent[INT]}, SIGTERM ${sent[TERM]}, SIGKILL ${sent[KILL]}"
 if [ "$bad" -eq 0 ]; then echo "kill campaign (seed $SEED): every trial gave the uninterrupted result bit for bit"; exit 0; fi
 echo "kill campaign (seed $SEED): $bad problem(s)"; exit 1

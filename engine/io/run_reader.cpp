@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -286,6 +287,26 @@ RunReader::RunReader(const std::string& path) : path_(path), impl_(std::make_uni
     throw RunFileError(path, "", "not an HDF5 file (expected a chipdem run.h5)");
   impl_->file = Handle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!impl_->file.valid()) throw RunFileError(path, "", openFailure(path));
+  readStatic();
+}
+
+RunReader::RunReader(const std::string& name, const std::vector<unsigned char>& image)
+    : path_(name), impl_(std::make_unique<Impl>()) {
+  SilenceHdf5Errors quiet;
+  impl_->path = name;
+  if (image.size() < 8 || std::memcmp(image.data(), "\211HDF\r\n\032\n", 8) != 0)
+    throw RunFileError(name, "", "not an HDF5 file (expected a chipdem run.h5)");
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  if (!fapl.valid() || H5Pset_fapl_core(fapl.get(), 1 << 16, 0) < 0 ||
+      H5Pset_file_image(fapl.get(), const_cast<unsigned char*>(image.data()), image.size()) < 0)
+    throw RunFileError(name, "", "cannot open the file's image");
+  impl_->file = Handle(H5Fopen(name.c_str(), H5F_ACC_RDONLY, fapl.get()), H5Fclose);
+  if (!impl_->file.valid()) throw RunFileError(name, "", "cannot open HDF5 file (damaged?)");
+  readStatic();
+}
+
+void RunReader::readStatic() {
+  const std::string& path = path_;
   hid_t f = impl_->file.get();
   if (!impl_->hasAttr(f, "format"))
     throw RunFileError(path, "/@format",

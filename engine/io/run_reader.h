@@ -166,6 +166,9 @@ class RunReader {
  public:
   // Opens and validates (root attribute format == "chipdem-run"), reads the static data.
   explicit RunReader(const std::string& path);
+  // The same for a file held in memory (its bytes, as on disk); `name` stands for its path in
+  // messages.
+  RunReader(const std::string& name, const std::vector<unsigned char>& image);
   ~RunReader();
   RunReader(const RunReader&) = delete;
   RunReader& operator=(const RunReader&) = delete;
@@ -189,6 +192,7 @@ class RunReader {
 
  private:
   struct Impl;
+  void readStatic();  // the constructors' checks and static data, from the opened file
   std::string path_;
   std::unique_ptr<Impl> impl_;
   RunStatic static_;

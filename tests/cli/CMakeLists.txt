@@ -21,3 +21,12 @@ if(CHIPDEM_BUILD_RENDER)
                    $<TARGET_FILE:chipdem_run_digest> ${CMAKE_CURRENT_BINARY_DIR}/kill_campaign 20 1)
   set_tests_properties(cli.kill_campaign PROPERTIES TIMEOUT 600 LABELS "cli;faults")
 endif()
+
+# The Slurm recipe of docs/studies.md on a real Slurm started on this machine (root; installs
+# slurm-wlm and munge when missing, skips where it cannot). Label `slurm`.
+if(CHIPDEM_BUILD_RENDER)
+  add_test(NAME cli.slurm_study
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm_study.sh $<TARGET_FILE:chipdem>
+                   ${CMAKE_CURRENT_BINARY_DIR}/slurm_study)
+  set_tests_properties(cli.slurm_study PROPERTIES TIMEOUT 600 LABELS "cli;slurm" SKIP_RETURN_CODE 77)
+endif()

@@ -4,12 +4,12 @@
 // (delete an object or an attribute, replace a dataset by one of another type, shape, size or
 // with NaN, infinite or huge values, replace an attribute, change the frame count) or, when its
 // first byte is odd, of bytes flipped inside the dataset chunks and object headers (checksummed
-// in format_version 2). The copy is then read as `chipdem render` and `plot` read it: every
+// in format_version 2). The copy is then read from memory (the reader's image constructor:
+// no disk I/O per input) as `chipdem render` and `plot` read a file: every
 // frame, the series, bonds, failures, energy and summary. The reader must succeed or throw
 // RunFileError; anything else (a crash, another exception such as std::bad_alloc, a sanitizer
 // report) is a bug.
 #include <hdf5.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstddef>
@@ -31,7 +31,6 @@ struct Seed {
   std::vector<unsigned char> image;
   std::vector<std::string> objects;              // every group and dataset, "/" first
   std::vector<std::pair<haddr_t, hsize_t>> safe;  // chunks and object headers: where flips go
-  std::string scratch;                           // the damaged copy, rewritten per input
 };
 
 herr_t visit(hid_t file, const char* name, const H5O_info_t* info, void* data) {
@@ -74,8 +73,6 @@ const Seed& seed() {
     }
     H5Ovisit(f, H5_INDEX_NAME, H5_ITER_INC, visit, &out);
     H5Fclose(f);
-    const char* dir = std::getenv("TMPDIR");
-    out.scratch = std::string(dir ? dir : "/tmp") + "/fuzz_run_file." + std::to_string(::getpid()) + ".h5";
     return out;
   }();
   return s;
@@ -275,8 +272,8 @@ std::vector<unsigned char> flipped(const Seed& s, Bytes in) {
   return out;
 }
 
-void readAll(const std::string& path) {
-  const chipdem::io::RunReader r(path);
+void readAll(const std::vector<unsigned char>& image) {
+  const chipdem::io::RunReader r("fuzz-run.h5", image);
   for (int k = 0; k < r.frameCount(); ++k) r.readFrame(k);
   r.readForces();
   r.readToolPath();
@@ -295,12 +292,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   Bytes in{data + 1, size - 1};
   const std::vector<unsigned char> image = (data[0] & 1) ? flipped(s, in) : changed(s, in);
   if (image.empty()) return 0;
-  {
-    std::ofstream out(s.scratch, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(image.data()), static_cast<std::streamsize>(image.size()));
-  }
   try {
-    readAll(s.scratch);
+    readAll(image);
   } catch (const chipdem::io::RunFileError&) {
   }
   return 0;
