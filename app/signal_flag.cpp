@@ -15,6 +15,8 @@ std::atomic<bool> g_stop{false};
 std::atomic<const char*> g_at_once_message{nullptr};
 std::atomic<const char*> g_remove_path{nullptr};
 constexpr char kSecondSignal[] = "chipdem: second stop signal: stopped at once (the last checkpoint stays)\n";
+// Until a command takes over (and in commands that never do): nothing to save, stop at once.
+constexpr char kBeforeTheCommand[] = "chipdem: interrupted: stopped at once (nothing to save)\n";
 
 const char* lastingCopy(const std::string& text) {
   char* copy = new char[text.size() + 1];
@@ -32,9 +34,23 @@ extern "C" void onStopSignal(int) {
   if (const char* path = g_remove_path.load()) unlink(path);
   _exit(kExitInterrupted);
 }
+
+// Installed before anything else runs, the shared libraries' initialisers included (VTK's take
+// a fifth of a second): a signal in that time is answered like any other, not by the default
+// action (a death by SIGTERM with no message).
+extern "C" void installEarlyStopSignals(int, char**, char**) {
+  g_at_once_message.store(kBeforeTheCommand);
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
+}
+__attribute__((section(".preinit_array"), used)) void (*const kEarlyStopSignals)(int, char**, char**) =
+    installEarlyStopSignals;
 }  // namespace
 
 const std::atomic<bool>& installStopSignals() {
+  // The command now stops cleanly on the first signal (or says otherwise with stopAtOnceOnSignal).
+  const char* early = kBeforeTheCommand;
+  g_at_once_message.compare_exchange_strong(early, nullptr);
   std::signal(SIGINT, onStopSignal);
   std::signal(SIGTERM, onStopSignal);
   // A file-size limit (ulimit -f, a batch system's quota) makes write() fail with EFBIG
