@@ -22,7 +22,8 @@ if ! need; then
 fi
 [ "$(id -u)" = 0 ] || skip "slurmd needs root to start job steps"
 # The job script calls `chipdem` from PATH.
-export PATH=$(dirname "$(readlink -f "$CHIPDEM")"):$PATH
+CHIPDEM=$(readlink -f "$CHIPDEM")
+export PATH=$(dirname "$CHIPDEM"):$PATH
 T=$(mktemp -d /tmp/chipdem-slurm.XXXXXX)  # short paths: a UNIX socket's path has 108 bytes at most
 chmod 700 "$T"
 pids=()
@@ -43,7 +44,8 @@ t0=$(date +%s)
 mkdir -m 700 "$T/munge"
 mungekey --create --keyfile="$T/munge/munge.key" || fail "mungekey failed"
 munged --foreground --force --socket="$T/munge/socket" --key-file="$T/munge/munge.key" \
-  --pid-file="$T/munge/munged.pid" --seed-file="$T/munge/seed" --log-file="$T/munged.log" & pids+=($!)
+  --pid-file="$T/munge/munged.pid" --seed-file="$T/munge/seed" --log-file="$T/munged.log" \
+  > "$T/munged.out.log" 2>&1 & pids+=($!)
 for _ in $(seq 1 50); do [ -S "$T/munge/socket" ] && break; sleep 0.1; done
 [ -S "$T/munge/socket" ] || { fail "munged did not start: $(tail -3 "$T/munged.log")"; finish; }
 
@@ -103,20 +105,24 @@ wait_gone() {  # JOBID SECONDS: until squeue no longer lists it as pending or ru
   return 1
 }
 cd "$T/jobs" || exit 1
-read -r jid cid < <("$SUBMIT" "$STUDY" "$WORK/array") || { fail "submit-study.sh failed"; finish; }
-# Cancel task 1 while it runs (its case checkpoints on the SIGTERM and stops).
-for _ in $(seq 1 150); do [ "$(squeue -h -j "${jid}_1" -o %T 2> /dev/null)" = RUNNING ] && break; sleep 0.2; done
-[ "$(squeue -h -j "${jid}_1" -o %T 2> /dev/null)" = RUNNING ] || fail "task 1 never ran: $(squeue 2>&1 | head -5)"
-sleep 1
-scancel "${jid}_1"
+read -r jid cid < <("$SUBMIT" "$STUDY" "$WORK/array") && [ -n "$cid" ] || { fail "submit-study.sh failed"; finish; }
+# Cancel task 1 while its case runs: Slurm's SIGTERM makes it write a checkpoint and stop.
+case1=$("$CHIPDEM" study "$STUDY" --list-cases | sed -n 2p)
+[ -n "$case1" ] || { fail "no second case in $STUDY"; finish; }
+for _ in $(seq 1 300); do [ -e "$WORK/array/cases/$case1/run.h5" ] && break; sleep 0.1; done
+[ -e "$WORK/array/cases/$case1/run.h5" ] || fail "task 1's case never started: $(squeue 2>&1 | head -5)"
+sleep 0.3
+scancel "${jid}_1" || fail "scancel ${jid}_1 failed"
 wait_gone "$cid" 180
-grep -q "$(sed -n 2p <("$CHIPDEM" study "$STUDY" --list-cases))" "$T/jobs/slurm-$cid.out" 2> /dev/null ||
-  fail "the collect after the cancelled task does not name its case: $(cat "$T/jobs/slurm-$cid.out" 2>&1 | tail -3)"
-[ -e "$WORK/array/summary.csv" ] && grep -q completed "$WORK/array/summary.csv" ||
+[ -e "$WORK/array/cases/$case1/checkpoint.h5" ] || fail "the cancelled case $case1 left no checkpoint"
+grep -q "$case1" "$T/jobs/slurm-$cid.out" 2> /dev/null ||
+  fail "the collect after the cancelled task does not name its case $case1: $(tail -3 "$T/jobs/slurm-$cid.out" 2>&1)"
+{ [ -e "$WORK/array/summary.csv" ] && grep -q completed "$WORK/array/summary.csv"; } ||
   fail "no summary.csv with the completed cases after the first collect"
 # Resubmit the cancelled task; its collect completes the study.
-read -r jid2 cid2 < <("$SUBMIT" "$STUDY" "$WORK/array" 1) || { fail "resubmitting failed"; finish; }
+read -r jid2 cid2 < <("$SUBMIT" "$STUDY" "$WORK/array" 1) && [ -n "$cid2" ] || { fail "resubmitting failed"; finish; }
 wait_gone "$cid2" 180
+[ -e "$WORK/array/cases/$case1/checkpoint.h5" ] && fail "the resubmitted case $case1 did not complete"
 untimed() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i !~ /(wall|cpu)_time_s|particle_steps_per_s/) keep[i] = 1 }
                      { s = ""; for (i = 1; i <= NF; i++) if (i in keep) s = s $i ","; print s }' "$1"; }
 if [ -e "$WORK/array/summary.csv" ]; then
