@@ -1,6 +1,6 @@
 // libFuzzer target: the run.h5 reader (engine/io/run_reader) on damaged copies of a real run.h5.
 // The seed file is named by CHIPDEM_FUZZ_RUN_FILE (run-fuzz.sh writes it with a tiny preview
-// cut). Each input is a program of changes made to an in-memory copy of it through the HDF5 API
+// cut). Each input is a program of changes made to a copy of it through the HDF5 API
 // (delete an object or an attribute, replace a dataset by one of another type, shape, size or
 // with NaN, infinite or huge values, replace an attribute, change the frame count) or, when its
 // first byte is odd, of bytes flipped inside the dataset chunks and object headers (checksummed
@@ -10,6 +10,7 @@
 // RunFileError; anything else (a crash, another exception such as std::bad_alloc, a sanitizer
 // report) is a bug.
 #include <hdf5.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstddef>
@@ -31,6 +32,7 @@ struct Seed {
   std::vector<unsigned char> image;
   std::vector<std::string> objects;              // every group and dataset, "/" first
   std::vector<std::pair<haddr_t, hsize_t>> safe;  // chunks and object headers: where flips go
+  std::string scratch;                           // the file the API changes are made in
 };
 
 herr_t visit(hid_t file, const char* name, const H5O_info_t* info, void* data) {
@@ -73,6 +75,8 @@ const Seed& seed() {
     }
     H5Ovisit(f, H5_INDEX_NAME, H5_ITER_INC, visit, &out);
     H5Fclose(f);
+    const char* dir = std::getenv("TMPDIR");
+    out.scratch = std::string(dir ? dir : "/tmp") + "/fuzz_run_file." + std::to_string(::getpid()) + ".h5";
     return out;
   }();
   return s;
@@ -214,13 +218,17 @@ void replaceAttribute(hid_t obj, const std::string& name, Bytes& in) {
   H5Sclose(space);
 }
 
-// The damaged copy: changes through the HDF5 API, made in memory.
+// The damaged copy: changes through the HDF5 API, made in a scratch file (an image taken with
+// H5Fget_file_image from a file open for writing lacks a valid superblock checksum, so the
+// file is closed and read back).
 std::vector<unsigned char> changed(const Seed& s, Bytes in) {
+  {
+    std::ofstream out(s.scratch, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(s.image.data()), static_cast<std::streamsize>(s.image.size()));
+  }
   const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-  H5Pset_fapl_core(fapl, 1 << 16, 0);
-  H5Pset_file_image(fapl, const_cast<unsigned char*>(s.image.data()), s.image.size());
   H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18);
-  const hid_t f = H5Fopen("fuzz-image.h5", H5F_ACC_RDWR, fapl);
+  const hid_t f = H5Fopen(s.scratch.c_str(), H5F_ACC_RDWR, fapl);
   H5Pclose(fapl);
   std::vector<unsigned char> out;
   if (f < 0) return out;
@@ -251,13 +259,9 @@ std::vector<unsigned char> changed(const Seed& s, Bytes in) {
       }
     }
   }
-  H5Fflush(f, H5F_SCOPE_GLOBAL);
-  const ssize_t size = H5Fget_file_image(f, nullptr, 0);
-  if (size > 0) {
-    out.resize(static_cast<std::size_t>(size));
-    H5Fget_file_image(f, out.data(), out.size());
-  }
   H5Fclose(f);
+  std::ifstream back(s.scratch, std::ios::binary);
+  out.assign(std::istreambuf_iterator<char>(back), {});
   return out;
 }
 

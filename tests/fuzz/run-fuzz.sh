@@ -110,7 +110,10 @@ for t in "${targets[@]}"; do
         "$chipdem" run --preset preview --threads 1 --set cut.cut_length_mm=0.004 --set output.frame_interval_us=0.5 \
           --out "$seed_dir" --overwrite -q > /dev/null
       fi
-      CHIPDEM_FUZZ_RUN_FILE="$seed_dir/run.h5" TMPDIR="$out" fuzz fuzz_run_file run || status=1 ;;
+      # Its scratch file (the copy the HDF5 API changes) in memory where /dev/shm is.
+      scratch=$(mktemp -d "$( [ -w /dev/shm ] && echo /dev/shm || echo "$out")/chipdem-fuzz.XXXXXX")
+      CHIPDEM_FUZZ_RUN_FILE="$seed_dir/run.h5" TMPDIR="$scratch" fuzz fuzz_run_file run || status=1
+      rm -rf "$scratch" ;;
     *) echo "unknown target $t"; status=1 ;;
   esac
 done
