@@ -28,13 +28,17 @@ problem() { echo "FAIL: $*"; bad=$((bad + 1)); }
 now_ms() { date +%s%3N; }
 # sleep a random share of MS milliseconds
 random_sleep() { sleep "$(awk -v ms="$1" -v r=$((RANDOM % 1000)) 'BEGIN { printf "%.3f", ms * r / 1000 / 1000 }')"; }
-# sends SIG to PID and waits (exit code in $code); complains when INT/TERM is not answered in 2 s.
-# A SIGTERM in the first tenth of a second, while the dynamic loader maps chipdem's libraries
-# (before any of its code runs), ends it by the default action (exit 143): accepted when the
-# command had not yet made its output folder OUT.
+# sends SIG to PID and waits (exit code in $code); complains when INT/TERM is not answered in 2 s
+# with exit 130. A process that does not catch the signal yet (its SigCgt in /proc, read just
+# before the signal: the first tenth of a second, while the dynamic loader maps chipdem's
+# libraries and before any of its code runs) may end by the default action (exit 143 for
+# SIGTERM); those are counted apart.
 early=0
-stop() {  # PID SIG WHAT OUT
-  local pid=$1 sig=$2 what=$3 out=$4
+stop() {  # PID SIG WHAT
+  local pid=$1 sig=$2 what=$3 mask caught=1 bit
+  bit=$([ "$sig" = INT ] && echo 2 || echo 15)
+  mask=$(awk '/^SigCgt:/ { print $2 }' "/proc/$pid/status" 2> /dev/null)
+  [ -n "$mask" ] && caught=$(((0x$mask >> (bit - 1)) & 1))
   kill -"$sig" "$pid" 2> /dev/null
   sent[$sig]=$((sent[$sig] + 1))
   if [ "$sig" != KILL ]; then
@@ -43,7 +47,7 @@ stop() {  # PID SIG WHAT OUT
   fi
   wait "$pid" 2> /dev/null
   code=$?
-  [ "$sig:$code" = TERM:143 ] && [ ! -e "$out" ] && { early=$((early + 1)); return; }
+  if [ "$sig" != KILL ] && [ "$caught" = 0 ] && [ "$code" != 0 ]; then early=$((early + 1)); return; fi
   case $sig:$code in
     INT:130 | TERM:130 | KILL:137 | *:0) ;;
     *) problem "$what: exit $code after SIG$sig" ;;
@@ -62,7 +66,7 @@ if [[ " $PARTS " == *" run "* ]]; then
     d=$W/run$n sig=${SIGNALS[RANDOM % 3]}
     "$C" run "${S[@]}" --out "$d" -q 2> "$d.err" & pid=$!
     random_sleep $((T * 11 / 10))
-    stop "$pid" "$sig" "run trial $n" "$d"
+    stop "$pid" "$sig" "run trial $n"
     [ "$code" = 0 ] && finished=$((finished + 1))
     for attempt in 1 2 3 4; do
       if [ -e "$d/checkpoint.h5" ]; then
@@ -75,7 +79,7 @@ if [[ " $PARTS " == *" run "* ]]; then
         [ $attempt = 1 ] && rerun=$((rerun + 1))
       fi
       if [ $attempt = 1 ] && [ $((RANDOM % 2)) = 0 ]; then
-        stop "$pid" "${SIGNALS[RANDOM % 3]}" "run trial $n, resume" "$d/nothing"
+        stop "$pid" "${SIGNALS[RANDOM % 3]}" "run trial $n, resume"
         continue
       fi
       wait "$pid" || { problem "run trial $n: resume or rerun failed: $(tail -2 "$d.err")"; break; }
@@ -101,7 +105,7 @@ if [[ " $PARTS " == *" render "* ]]; then
     d=$W/render$n sig=${SIGNALS[RANDOM % 3]}
     "$C" render "$W/run-ref/run.h5" --out "$d" "${R[@]}" > /dev/null 2> "$d.err" & pid=$!
     random_sleep $((T * 11 / 10))
-    stop "$pid" "$sig" "render trial $n" "$d"
+    stop "$pid" "$sig" "render trial $n"
     left=$(ls "$d"/*.png 2> /dev/null | wc -l)
     if [ "$left" = 0 ]; then none=$((none + 1)); elif [ "$left" -lt "$(grep -c png "$W/render-ref.files")" ]; then some=$((some + 1)); else all=$((all + 1)); fi
     for f in "$d"/*.png; do
@@ -144,7 +148,7 @@ TOML
     d=$W/study$n sig=${SIGNALS[RANDOM % 3]}
     "$C" study "$W/st.toml" --out "$d" --jobs 2 > "$d.out" 2> "$d.err" & pid=$!
     random_sleep $((T * 11 / 10))
-    stop "$pid" "$sig" "study trial $n" "$d"
+    stop "$pid" "$sig" "study trial $n"
     done_at_kill=$(ls "$d"/cases/*/run.h5 2> /dev/null | while read -r h; do "$D" "$h" 2> /dev/null | grep -c "^status completed"; done | grep -c 1)
     at_kill[$done_at_kill]=$((${at_kill[$done_at_kill]:-0} + 1))
     for p in "$d"/cases/*/running.pid; do
@@ -174,6 +178,6 @@ TOML
 fi
 
 for s in "${stats[@]}"; do echo "$s"; done
-echo "signals sent: SIGINT ${sent[INT]}, SIGTERM ${sent[TERM]}, SIGKILL ${sent[KILL]}; SIGTERMs before chipdem's code ran (exit 143, nothing written): $early"
+echo "signals sent: SIGINT ${sent[INT]}, SIGTERM ${sent[TERM]}, SIGKILL ${sent[KILL]}; of the SIGINTs and SIGTERMs, $early reached a process that did not catch them yet (the dynamic loader's time)"
 if [ "$bad" -eq 0 ]; then echo "kill campaign (seed $SEED): every trial gave the uninterrupted result bit for bit"; exit 0; fi
 echo "kill campaign (seed $SEED): $bad problem(s)"; exit 1

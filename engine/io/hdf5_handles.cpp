@@ -267,12 +267,17 @@ std::string readFixedString(hid_t type_id, const std::string& name,
 
 std::string readStringAttribute(hid_t obj, const std::string& name) {
   Handle a = openAttribute(obj, name);
+  Handle space(check(H5Aget_space(a), "get dataspace of " + name), H5Sclose);
+  // One string: HDF5 reads every element into the buffer, which holds one.
+  if (H5Sget_simple_extent_npoints(space) != 1) throw IoError("HDF5: " + name + " is not a single string");
   Handle t(check(H5Aget_type(a), "get the type of " + name), H5Tclose);
   return readFixedString(t, name, [&](hid_t mem, void* buf) { return H5Aread(a, mem, buf); });
 }
 
 std::string readString(hid_t parent, const std::string& name) {
   Handle d(check(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), "open dataset " + name), H5Dclose);
+  Handle space(check(H5Dget_space(d), "get dataspace of " + name), H5Sclose);
+  if (H5Sget_simple_extent_npoints(space) != 1) throw IoError("HDF5: " + name + " is not a single string");
   Handle t(check(H5Dget_type(d), "get the type of " + name), H5Tclose);
   return readFixedString(t, name, [&](hid_t mem, void* buf) {
     return H5Dread(d, mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);

@@ -204,7 +204,11 @@ struct RunReader::Impl {
   }
   bool hasAttr(hid_t obj, const std::string& attr) const {
     const htri_t e = H5Aexists(obj, attr.c_str());
-    if (e < 0) fail("@" + attr, kDamagedMetadata);
+    if (e < 0) {
+      char where[256] = "";
+      H5Iget_name(obj, where, sizeof where);
+      fail(std::string(where) + "@" + attr, kDamagedMetadata);
+    }
     return e > 0;
   }
 
@@ -213,6 +217,9 @@ struct RunReader::Impl {
     Handle a = openAttr(obj, objName, attr);
     Handle ftype(H5Aget_type(a.get()), H5Tclose);
     if (H5Tget_class(ftype.get()) != H5T_STRING) fail(objName + "@" + attr, "not a string");
+    // One string: HDF5 reads every element into the buffer, which holds one.
+    Handle space(H5Aget_space(a.get()), H5Sclose);
+    if (H5Sget_simple_extent_npoints(space.get()) != 1) fail(objName + "@" + attr, "not a single string");
     return readString(ftype.get(), [&](hid_t mem, void* buf) { return H5Aread(a.get(), mem, buf); },
                       objName + "@" + attr);
   }
@@ -243,6 +250,8 @@ struct RunReader::Impl {
     Handle d = openDataset(name);
     Handle ftype(H5Dget_type(d.get()), H5Tclose);
     if (H5Tget_class(ftype.get()) != H5T_STRING) fail(name, "not a string dataset");
+    Handle space(H5Dget_space(d.get()), H5Sclose);
+    if (H5Sget_simple_extent_npoints(space.get()) != 1) fail(name, "not a single string");
     return readString(
         ftype.get(),
         [&](hid_t mem, void* buf) { return H5Dread(d.get(), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf); },

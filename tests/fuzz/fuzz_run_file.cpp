@@ -260,8 +260,10 @@ std::vector<unsigned char> changed(const Seed& s, Bytes in) {
     }
   }
   H5Fclose(f);
-  std::ifstream back(s.scratch, std::ios::binary);
-  out.assign(std::istreambuf_iterator<char>(back), {});
+  std::ifstream back(s.scratch, std::ios::binary | std::ios::ate);
+  out.resize(static_cast<std::size_t>(back.tellg()));
+  back.seekg(0);
+  back.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(out.size()));
   return out;
 }
 

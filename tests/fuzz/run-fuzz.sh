@@ -76,7 +76,7 @@ fuzz() {  # NAME CORPUS SEEDS...
   # quarter of the time per input.
   # (and for the run.h5 target: glibc keeps freed blocks instead of unmapping them, 4x faster)
   if ! ASAN_OPTIONS=malloc_context_size=0:quarantine_size_mb=16 \
-       MALLOC_MMAP_THRESHOLD_=1073741824 MALLOC_TRIM_THRESHOLD_=1073741824 \
+       MALLOC_MMAP_THRESHOLD_=1073741824 MALLOC_TRIM_THRESHOLD_=1073741824 MALLOC_TOP_PAD_=268435456 \
        "$out/$name" -runs="$runs" -seed=1 -max_total_time=900 -max_len=4096 -timeout=10 -rss_limit_mb=4096 \
        "${dict[@]}" -print_final_stats=1 -artifact_prefix="$out/$name-" "$work" > "$log" 2>&1; then
     tail -40 "$log"

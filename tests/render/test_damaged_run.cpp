@@ -82,6 +82,26 @@ TEST(DamagedRun, NanPositionNamesFrameAndDisc) {
   EXPECT_NE(what.find("disc 3 of frame 2"), std::string::npos) << what;
 }
 
+// HDF5 reads every element of a string dataset into the buffer, which holds one: an array of
+// strings where one belongs must be refused before the read (it wrote past the buffer).
+TEST(DamagedRun, AnArrayOfStringsWhereOneBelongsIsRefused) {
+  const std::string path = damagedRun("scene_strings", [](hid_t f) {
+    H5Ldelete(f, "/scene/resolved_toml", H5P_DEFAULT);
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, 8);
+    const hsize_t n = 4096;
+    const hid_t space = H5Screate_simple(1, &n, nullptr);
+    const hid_t d = H5Dcreate2(f, "/scene/resolved_toml", type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const std::vector<char> text(8 * n, 'x');
+    H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data());
+    H5Dclose(d);
+    H5Sclose(space);
+    H5Tclose(type);
+  });
+  const std::string what = errorOf([&] { RunReader r(path); });
+  EXPECT_NE(what.find("/scene/resolved_toml: not a single string"), std::string::npos) << what;
+}
+
 vtkSmartPointer<vtkImageData> readPng(const std::string& file) {
   auto reader = vtkSmartPointer<vtkPNGReader>::New();
   reader->SetFileName(file.c_str());
