@@ -52,11 +52,22 @@ double niceCeil(double v) {
   return 10 * p;
 }
 
-// 99th percentile of |values| (robust against a few outliers).
-double robustMaxAbs(std::vector<double> v) {
+// The q-quantile of |values| over the discs in view (all discs when none is): a few fast or
+// highly loaded discs do not set the range of the rest.
+double robustMaxAbs(const std::vector<double>& values, const ColorInput& in, double q = 0.99) {
+  std::vector<double> v;
+  v.reserve(values.size());
+  const auto& pos = in.frame.position_m;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) continue;
+    if (i < pos.size() && !in.view.contains(pos[i][0] * 1e6, pos[i][1] * 1e6)) continue;
+    v.push_back(std::fabs(values[i]));
+  }
+  if (v.empty())
+    for (double x : values)
+      if (std::isfinite(x)) v.push_back(std::fabs(x));
   if (v.empty()) return 0;
-  for (double& x : v) x = std::fabs(x);
-  const std::size_t k = static_cast<std::size_t>(0.99 * static_cast<double>(v.size() - 1));
+  const std::size_t k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
   return v[k];
 }
@@ -71,23 +82,34 @@ ColorResult scalarColors(const std::vector<double>& values, double lo, double hi
   return out;
 }
 
+Rgb8 grey(double v) { return {clampByte(v), clampByte(v), clampByte(v)}; }
+
+// Camera grey levels: carbon fibres on a polished face reflect more than the epoxy between
+// them, so they are the bright strands; the dark background shows through cracks.
+constexpr double kFibreGrey = 205, kMatrixGrey = 86;
+
 ColorResult cameraColors(const ColorInput& in) {
   const auto& run = in.run;
   const std::size_t n = run.particleCount();
   ColorResult out;
   out.rgb.resize(n);
+  out.continuum.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const bool fibre = run.kind[i] == static_cast<std::uint8_t>(io::ParticleKind::kFibre);
-    double grey = fibre ? 62.0 : 150.0;          // carbon dark, epoxy lighter
-    grey += (fibre ? 9.0 : 14.0) * particleNoise(i);  // surface texture
-    const double d = i < in.frame.damage.size() ? in.frame.damage[i] : 0.0;
-    grey += 45.0 * std::clamp(d, 0.0, 1.0);     // fresh fracture surfaces catch the light
-    // Slight warm tint of epoxy in reflected light; carbon stays neutral.
-    out.rgb[i] = fibre ? Rgb8{clampByte(grey), clampByte(grey), clampByte(grey + 3)}
-                       : Rgb8{clampByte(grey + 4), clampByte(grey + 2), clampByte(grey - 4)};
+    const double d = i < in.frame.damage.size() ? std::clamp(double(in.frame.damage[i]), 0.0, 1.0) : 0.0;
+    // Surface texture, and fresh fracture surfaces of the matrix catching a little more light.
+    const double matrix = kMatrixGrey + 9.0 * particleNoise(i) + 22.0 * d;
+    const double own = fibre ? kFibreGrey + 16.0 * particleNoise(i) : matrix;
+    out.rgb[i] = grey(own);
+    // The continuum between fibres: matrix, lightened a little at fibre corners so the fibre
+    // rows read as bands even where a strand has broken.
+    out.continuum[i] = grey(fibre ? matrix + 0.22 * (own - matrix) : matrix);
   }
   return out;
 }
+
+const Rgb8 kFibreColor{38, 72, 150}, kMatrixColor{226, 196, 128}, kClampedColor{64, 68, 64},
+    kBrokenInterfaceColor{222, 38, 38};
 
 ColorResult materialColors(const ColorInput& in) {
   const auto& run = in.run;
@@ -96,16 +118,18 @@ ColorResult materialColors(const ColorInput& in) {
   if (in.bonds) broken = brokenInterfaceFlags(*in.bonds, n, in.frame.time_s);
   ColorResult out;
   out.rgb.resize(n);
-  const Rgb8 fibre{38, 72, 150}, matrix{226, 196, 128}, clamped{120, 128, 120},
-      brokenIf{222, 38, 38};
   for (std::size_t i = 0; i < n; ++i) {
     // Without /bonds (killed run) any damaged particle is shown as broken.
     const bool isBroken = in.bonds ? broken[i] != 0
                                    : (i < in.frame.damage.size() && in.frame.damage[i] > 0);
-    if (run.clamped[i]) out.rgb[i] = clamped;
-    else if (isBroken) out.rgb[i] = brokenIf;
-    else out.rgb[i] = run.kind[i] == 0 ? fibre : matrix;
+    if (run.clamped[i]) out.rgb[i] = kClampedColor;
+    else if (isBroken) out.rgb[i] = kBrokenInterfaceColor;
+    else out.rgb[i] = run.kind[i] == 0 ? kFibreColor : kMatrixColor;
   }
+  out.key = {{"fibre", kFibreColor},
+             {"matrix", kMatrixColor},
+             {in.bonds ? "broken interface" : "damaged", kBrokenInterfaceColor},
+             {"clamped", kClampedColor}};
   return out;
 }
 
@@ -125,9 +149,10 @@ ColorResult velocityColors(const ColorInput& in) {
   if (in.range) {
     std::tie(lo, hi) = *in.range;
   } else {
-    // Fixed by the cutting speed, so a movie keeps its colours: the chip moves at about v_c.
+    // To the 99th percentile of the discs in view: the few fastest saturate, the chip does not.
+    const double p99 = robustMaxAbs(v, in);
     const double vc = in.run.geometry.cutting_speed_m_per_s;
-    hi = vc > 0 ? niceCeil(2 * vc) : niceCeil(robustMaxAbs(v));
+    hi = niceCeil(p99 > 0 ? p99 : (vc > 0 ? vc : 1));
   }
   return scalarColors(v, lo, hi, kSpeed, "speed |v| (m/s)");
 }
@@ -138,7 +163,7 @@ ColorResult stressColors(const ColorInput& in) {
   if (in.range) {
     std::tie(lo, hi) = *in.range;
   } else {
-    hi = niceCeil(robustMaxAbs(v));
+    hi = niceCeil(robustMaxAbs(v, in));
     lo = -hi;
   }
   return scalarColors(v, lo, hi, kDiverging, "bond stress (MPa)");
@@ -146,24 +171,40 @@ ColorResult stressColors(const ColorInput& in) {
 
 SceneStyle cameraStyle() {
   SceneStyle s;
-  // Back-lit scene: bright background, the tool a near-black silhouette.
-  s.background[0] = s.background[1] = s.background[2] = 0.86;
-  s.tool[0] = s.tool[1] = s.tool[2] = 0.07;
-  s.text[0] = s.text[1] = s.text[2] = 0.0;
-  s.text_box[0] = s.text_box[1] = s.text_box[2] = 1.0;
-  s.splat_radius_scale = 1.12;
-  s.shading = 0.28;
+  // Reflected light: the polished face bright, the air and the cracks dark.
+  s.background[0] = s.background[1] = s.background[2] = 0.035;
+  s.tool[0] = s.tool[1] = s.tool[2] = 0.6;
+  s.text[0] = s.text[1] = s.text[2] = 1.0;
+  s.text_box[0] = s.text_box[1] = s.text_box[2] = 0.0;
+  s.splat_radius_scale = 0.86;  // behind the continuum: where bonds broke, gaps show
+  s.shading = 0.0;
+  s.bonded_continuum = true;
   return s;
 }
 
+// A mid grey: darker than the light end of every map and lighter than the dark end, and far in
+// hue from the middle (kMinBackgroundContrast, tested for every mode).
 SceneStyle falseColorStyle() {
   SceneStyle s;
-  s.background[0] = 0.10; s.background[1] = 0.11; s.background[2] = 0.13;
-  s.tool[0] = 0.72; s.tool[1] = 0.74; s.tool[2] = 0.78;
+  s.background[0] = s.background[1] = s.background[2] = 0.45;
+  s.tool[0] = s.tool[1] = s.tool[2] = 0.85;
+  s.text[0] = s.text[1] = s.text[2] = 1.0;
+  s.text_box[0] = s.text_box[1] = s.text_box[2] = 0.0;
   return s;
+}
+
+std::vector<Rgb8> sampled(const ColorMap& map) {
+  std::vector<Rgb8> out;
+  for (int k = 0; k <= 64; ++k) out.push_back(map(k / 64.0));
+  return out;
 }
 
 }  // namespace
+
+double rgbDistance(const Rgb8& a, const Rgb8& b) {
+  const double dr = a.r - b.r, dg = a.g - b.g, db = a.b - b.b;
+  return std::sqrt(dr * dr + dg * dg + db * db);
+}
 
 std::vector<std::uint8_t> brokenInterfaceFlags(const io::BondTable& bonds, std::size_t particles,
                                                double time_s) {
@@ -183,19 +224,23 @@ std::vector<std::uint8_t> brokenInterfaceFlags(const io::BondTable& bonds, std::
 const std::vector<ColorMode>& colorModes() {
   static const std::vector<ColorMode> modes = {
       {"camera",
-       "grey tones of a high-speed camera image of carbon/epoxy: fibres dark, matrix lighter",
-       false, cameraStyle(), cameraColors},
+       "a high-speed camera image of the polished side face: fibres bright strands along their "
+       "intact fibre bonds, matrix darker, cracks dark, the tool a lit insert; motion blur over "
+       "the exposure (key: scale bar, frame rate, exposure)",
+       false, cameraStyle(), cameraColors,
+       {grey(kMatrixGrey - 9), grey(kMatrixGrey + 31), grey(kFibreGrey - 16), grey(kFibreGrey + 16)}},
       {"material",
-       "fibre (blue), matrix (sand), clamped (grey), broken fibre-matrix interface (red)", false,
-       falseColorStyle(), materialColors},
+       "fibre (blue), matrix (sand), clamped (dark grey), broken fibre-matrix interface (red) (key)",
+       false, falseColorStyle(), materialColors,
+       {kFibreColor, kMatrixColor, kClampedColor, kBrokenInterfaceColor}},
       {"damage", "share of each particle's initial bonds that are broken, 0..1", true,
-       falseColorStyle(), damageColors},
-      {"velocity", "particle speed |v| in m/s (scale 0..2 v_c)", true, falseColorStyle(),
-       velocityColors},
+       falseColorStyle(), damageColors, sampled(kHeat)},
+      {"velocity", "particle speed |v| in m/s, 0 to the 99th percentile of the discs in view", true,
+       falseColorStyle(), velocityColors, sampled(kSpeed)},
       {"stress",
        "largest normal stress among the particle's intact bonds in MPa (stress_MPa; blue "
-       "compression, red tension)",
-       true, falseColorStyle(), stressColors},
+       "compression, red tension; symmetric to the 99th percentile of |stress| in view)",
+       true, falseColorStyle(), stressColors, sampled(kDiverging)},
   };
   return modes;
 }

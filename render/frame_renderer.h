@@ -2,6 +2,7 @@
 // Renders one frame of a run (in-memory RunStatic + FrameState, no file needed) as a side view
 // of the cutting zone: particles as shaded sphere impostors (vtkPointGaussianMapper with a
 // sphere-splat shader), the tool as a solid silhouette, overlays and legend.
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,6 +24,25 @@ class RenderInputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The camera mode's camera: its frame rate and exposure (the exposure blurs each disc along its
+// path from its stored velocity), and the sensor's look. Noise and vignetting are off by default
+// and seeded: the same options give the same frames.
+struct CameraOptions {
+  double frame_rate_per_s = 100000;  // shown in the key; the exposure may not exceed 1 / frame rate
+  double exposure_s = 1e-6;          // 0: a sharp frame
+  double sensor_noise = 0;           // standard deviation of the noise, grey levels (0..255)
+  double vignetting = 0;             // darkening in the corners, 0..1
+  std::uint32_t noise_seed = 1;
+  int max_subframes = 8;             // sub-frames of the exposure at most
+};
+
+// Throws RenderInputError naming the option (--camera-fps, --exposure-us, --sensor-noise,
+// --vignetting) and the valid range.
+void validateCameraOptions(const CameraOptions& camera);
+
+// "100 000 frames/s, exposure 1 us" (with the micro sign): the camera key's text.
+std::string cameraKeyText(const CameraOptions& camera);
+
 struct RenderOptions {
   int width_px = 1280;
   int height_px = 720;
@@ -31,6 +51,7 @@ struct RenderOptions {
   FramingOptions framing;
   // Fixed scalar range for quantitative modes (steady colours over a movie); else automatic.
   std::optional<std::pair<double, double>> scalar_range;
+  CameraOptions camera;  // the camera mode's
 };
 
 class FrameRenderer {
@@ -46,6 +67,9 @@ class FrameRenderer {
   void setBonds(const io::BondTable* bonds);
   // RGB image, width_px x height_px.
   vtkSmartPointer<vtkImageData> render(const io::RunStatic& run, const io::FrameState& frame);
+  // The last rendered frame's window and its sub-frames of the exposure (1: sharp).
+  const ViewWindow& lastView() const;
+  int lastSubframes() const;
 
  private:
   struct Impl;

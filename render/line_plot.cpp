@@ -203,7 +203,9 @@ vtkSmartPointer<vtkImageData> LinePlot::render(int w, int h) const {
 
   for (const PlotSeries& s : series_) {
     const Rgb8 c = nextColor(s.color);
-    auto t = makeTable(s.x, s.y, x_title_, s.name);
+    std::vector<double> drawnX = s.x;
+    for (double& v : drawnX) v += s.x_offset;
+    auto t = makeTable(drawnX, s.y, x_title_, s.name);
     tables.push_back(t);
     if (s.style != PlotSeries::Style::kPoints) {
       vtkPlot* line = chart->AddPlot(vtkChart::LINE);
@@ -225,9 +227,10 @@ vtkSmartPointer<vtkImageData> LinePlot::render(int w, int h) const {
       // Error bars: one segment per point, drawn as a line plot of point pairs (no poly-line).
       std::vector<double> ex, ey;
       for (std::size_t i = 0; i < s.x.size(); ++i) {
-        ex.push_back(s.x[i]);
+        if (!std::isfinite(s.y_error[i])) continue;
+        ex.push_back(drawnX[i]);
         ey.push_back(s.y[i] - s.y_error[i]);
-        ex.push_back(s.x[i]);
+        ex.push_back(drawnX[i]);
         ey.push_back(s.y[i] + s.y_error[i]);
       }
       auto te = makeTable(ex, ey, "x", s.name + " error");

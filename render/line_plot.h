@@ -27,6 +27,8 @@ struct PlotSeries {
   std::vector<std::string> point_labels;  // empty, or one text per point, drawn beside it
   Marker marker = Marker::kCircle;        // of kPoints and kLineAndPoints
   float marker_size = 0;                  // of kPoints, pixels; 0: VTK's default
+  // Drawn at x + x_offset (so that series at the same x do not hide each other); the CSV keeps x.
+  double x_offset = 0;
 };
 
 // A horizontal band y_low..y_high over x_from..x_to (e.g. mean +- one standard deviation over the

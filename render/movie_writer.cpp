@@ -25,11 +25,6 @@ std::string lowerExtension(const std::string& p) {
   return e;
 }
 
-std::string shellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
 // Removes a path on scope exit unless released (the "no partial movie" guarantee).
 struct RemoveOnExit {
@@ -104,6 +99,12 @@ void writeMp4(const std::vector<std::string>& frames, const fs::path& tmp, doubl
   if (rc != 0) throw MovieError(tmp.string() + ": ffmpeg failed (exit status " + std::to_string(rc) + ")");
 }
 }  // namespace
+
+std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
 
 bool ffmpegAvailable() {
   const char* path = std::getenv("PATH");

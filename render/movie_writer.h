@@ -19,6 +19,9 @@ enum class MovieFormat { kOggTheora, kMp4 };
 // .mp4, fps > 0, target folder exists and is writable. Throws MovieError with a clear message.
 MovieFormat checkMovieTarget(const std::string& movie_path, double fps);
 
+// `s` quoted for /bin/sh (single quotes).
+std::string shellQuote(const std::string& s);
+
 // True when an `ffmpeg` executable is on PATH.
 bool ffmpegAvailable();
 

@@ -1,6 +1,15 @@
 #include "render/overlays.h"
 
+#include "render/image_compose.h"
+
 #include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty2D.h>
+#include <vtkStdString.h>
+#include <vtkTextRenderer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkPointData.h>
 #include <vtkCellArray.h>
 #include <vtkLookupTable.h>
 #include <vtkPoints.h>
@@ -28,6 +37,11 @@ double niceScaleBarLength_um(double width_um, double fraction) {
 }
 
 namespace {
+int baseFont(int h) { return std::max(9, h / 28); }
+int baseMargin(int h) { return std::max(4, h / 60); }
+
+int textWidth(const std::string& text, int font_px) { return labelWidth(text, font_px); }
+
 void styleText(vtkTextActor* a, const SceneStyle& s, int font_px, int justification) {
   vtkTextProperty* p = a->GetTextProperty();
   p->SetFontFamilyToArial();
@@ -41,6 +55,48 @@ void styleText(vtkTextActor* a, const SceneStyle& s, int font_px, int justificat
 }
 }  // namespace
 
+int fittedFontSize(const std::string& text, int font_px, int max_width_px) {
+  int f = std::max(6, font_px);
+  while (f > 6 && textWidth(text, f) > max_width_px) --f;
+  return f;
+}
+
+static const double kBarTop = 0.80;  // the colour bar's top, a fraction of the height
+
+TextBox legendTitleBox(const std::string& title, int w, int h) {
+  const int margin = baseMargin(h);
+  const int font = fittedFontSize(" " + title + " ", std::max(8, baseFont(h) * 4 / 5), w * 45 / 100);
+  TextBox b;
+  b.x1 = w - margin;
+  b.x0 = b.x1 - textWidth(" " + title + " ", font);
+  b.y0 = static_cast<int>(kBarTop * h) + margin;
+  b.y1 = b.y0 + font + font / 3;
+  return b;
+}
+
+namespace {
+// Swatches of a discrete key: one filled square per entry, in display pixels.
+vtkSmartPointer<vtkPolyData> swatches(const std::vector<KeyEntry>& key, int x0, int y_top, int size, int pitch) {
+  auto pts = vtkSmartPointer<vtkPoints>::New();
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  auto rgb = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  rgb->SetNumberOfComponents(3);
+  for (std::size_t k = 0; k < key.size(); ++k) {
+    const double y1 = y_top - static_cast<double>(k) * pitch, y0 = y1 - size;
+    const vtkIdType q[4] = {pts->InsertNextPoint(x0, y0, 0), pts->InsertNextPoint(x0 + size, y0, 0),
+                            pts->InsertNextPoint(x0 + size, y1, 0), pts->InsertNextPoint(x0, y1, 0)};
+    cells->InsertNextCell(4, q);
+    const unsigned char c[3] = {key[k].color.r, key[k].color.g, key[k].color.b};
+    for (int i = 0; i < 4; ++i) rgb->InsertNextTypedTuple(c);
+  }
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  pd->SetPolys(cells);
+  pd->GetPointData()->SetScalars(rgb);
+  return pd;
+}
+}  // namespace
+
 struct Overlays::Impl {
   vtkRenderer* ren = nullptr;
   vtkSmartPointer<vtkTextActor> timeText = vtkSmartPointer<vtkTextActor>::New();
@@ -51,6 +107,10 @@ struct Overlays::Impl {
   vtkSmartPointer<vtkPolyDataMapper> barMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   vtkSmartPointer<vtkScalarBarActor> legend = vtkSmartPointer<vtkScalarBarActor>::New();
   vtkSmartPointer<vtkLookupTable> lut = vtkSmartPointer<vtkLookupTable>::New();
+  vtkSmartPointer<vtkTextActor> legendTitle = vtkSmartPointer<vtkTextActor>::New();
+  vtkSmartPointer<vtkActor2D> keySwatches = vtkSmartPointer<vtkActor2D>::New();
+  vtkSmartPointer<vtkPolyDataMapper2D> keyMapper = vtkSmartPointer<vtkPolyDataMapper2D>::New();
+  std::vector<vtkSmartPointer<vtkTextActor>> keyLabels;
 };
 
 Overlays::Overlays(vtkRenderer* renderer) : impl_(std::make_unique<Impl>()) {
@@ -66,15 +126,21 @@ Overlays::Overlays(vtkRenderer* renderer) : impl_(std::make_unique<Impl>()) {
   impl_->legend->SetOrientationToVertical();
   impl_->legend->UnconstrainedFontSizeOn();
   renderer->AddActor2D(impl_->legend);
+  renderer->AddActor2D(impl_->legendTitle);
+  impl_->keyMapper->SetColorModeToDirectScalars();
+  impl_->keyMapper->ScalarVisibilityOn();
+  impl_->keySwatches->SetMapper(impl_->keyMapper);
+  renderer->AddActor2D(impl_->keySwatches);
 }
 
 Overlays::~Overlays() = default;
 
 void Overlays::update(const io::FrameState& frame, const ViewWindow& view, int w, int h,
-                      const ColorMode& mode, const std::optional<Legend>& legendData) {
+                      const ColorMode& mode, const ColorResult& colors, const std::string& camera_key) {
+  const std::optional<Legend>& legendData = colors.legend;
   const SceneStyle& s = mode.style;
-  const int font = std::max(9, h / 28);
-  const int margin = std::max(4, h / 60);
+  const int font = baseFont(h);
+  const int margin = baseMargin(h);
   char buf[256];
 
   std::snprintf(buf, sizeof buf, " t = %.2f \xC2\xB5s   cut = %.1f \xC2\xB5m ", frame.time_s * 1e6,
@@ -89,8 +155,11 @@ void Overlays::update(const io::FrameState& frame, const ViewWindow& view, int w
   styleText(impl_->forceText, s, font, VTK_TEXT_RIGHT);
   impl_->forceText->SetDisplayPosition(w - margin, h - margin);
 
-  impl_->modeText->SetInput((" " + mode.name + " ").c_str());
-  styleText(impl_->modeText, s, std::max(8, font * 3 / 4), VTK_TEXT_RIGHT);
+  // The camera's key: its frame rate and exposure beside the mode's name.
+  const std::string modeLine = " " + mode.name + (camera_key.empty() ? "" : ": " + camera_key) + " ";
+  impl_->modeText->SetInput(modeLine.c_str());
+  styleText(impl_->modeText, s, fittedFontSize(modeLine, camera_key.empty() ? std::max(8, font * 3 / 4) : std::max(8, font * 4 / 5), w * 55 / 100),
+            VTK_TEXT_RIGHT);
   impl_->modeText->GetTextProperty()->SetVerticalJustificationToBottom();
   impl_->modeText->SetDisplayPosition(w - margin, margin);
 
@@ -121,6 +190,7 @@ void Overlays::update(const io::FrameState& frame, const ViewWindow& view, int w
   impl_->barText->GetTextProperty()->SetVerticalJustificationToBottom();
   impl_->barText->SetDisplayPosition(2 * margin, 2 * margin + static_cast<int>(thick / umPerPx) + 2);
 
+  const int small = std::max(8, font * 4 / 5);
   if (legendData && mode.has_legend) {
     const int nColors = 256;
     impl_->lut->SetNumberOfTableValues(nColors);
@@ -130,7 +200,9 @@ void Overlays::update(const io::FrameState& frame, const ViewWindow& view, int w
       impl_->lut->SetTableValue(i, c.r / 255.0, c.g / 255.0, c.b / 255.0, 1.0);
     }
     impl_->lut->Build();
-    impl_->legend->SetTitle(legendData->title.c_str());
+    // The title is drawn apart, above the bar, and shrunk to fit the frame (the bar's own title
+    // is cut at its box's width).
+    impl_->legend->SetTitle("");
     for (vtkTextProperty* tp : {impl_->legend->GetTitleTextProperty(),
                                 impl_->legend->GetLabelTextProperty()}) {
       tp->SetColor(s.text[0], s.text[1], s.text[2]);
@@ -138,15 +210,47 @@ void Overlays::update(const io::FrameState& frame, const ViewWindow& view, int w
       tp->SetShadow(false);
       tp->SetBold(false);
       tp->SetItalic(false);
-      tp->SetFontSize(std::max(8, font * 4 / 5));
+      tp->SetFontSize(small);
     }
     impl_->legend->SetLabelFormat("%-6.4g");
-    impl_->legend->SetPosition(0.84, 0.10);
-    impl_->legend->SetPosition2(0.15, 0.76);
-    impl_->legend->SetBarRatio(0.25);
+    impl_->legend->SetPosition(0.86, 0.12);
+    impl_->legend->SetPosition2(0.13, kBarTop - 0.12);
+    impl_->legend->SetBarRatio(0.28);
     impl_->legend->SetVisibility(true);
+    const TextBox box = legendTitleBox(legendData->title, w, h);
+    const std::string title = " " + legendData->title + " ";
+    impl_->legendTitle->SetInput(title.c_str());
+    styleText(impl_->legendTitle, s, fittedFontSize(title, small, w * 45 / 100), VTK_TEXT_RIGHT);
+    impl_->legendTitle->GetTextProperty()->SetVerticalJustificationToBottom();
+    impl_->legendTitle->SetDisplayPosition(box.x1, box.y0);
+    impl_->legendTitle->SetVisibility(true);
   } else {
     impl_->legend->SetVisibility(false);
+    impl_->legendTitle->SetVisibility(false);
+  }
+
+  // A discrete key: swatches and labels at the right, from below the force line down.
+  const std::vector<KeyEntry>& key = colors.key;
+  while (impl_->keyLabels.size() < key.size()) {
+    impl_->keyLabels.push_back(vtkSmartPointer<vtkTextActor>::New());
+    impl_->ren->AddActor2D(impl_->keyLabels.back());
+  }
+  for (std::size_t k = 0; k < impl_->keyLabels.size(); ++k) impl_->keyLabels[k]->SetVisibility(k < key.size());
+  impl_->keySwatches->SetVisibility(!key.empty());
+  if (!key.empty()) {
+    int labelWidth = 0;
+    for (const KeyEntry& e : key) labelWidth = std::max(labelWidth, textWidth(" " + e.label + " ", small));
+    const int size = small, pitch = small + small / 2;
+    const int x0 = w - margin - labelWidth - size - margin / 2;
+    const int yTop = h - 3 * margin - font - font / 2;
+    impl_->keyMapper->SetInputData(swatches(key, x0, yTop, size, pitch));
+    for (std::size_t k = 0; k < key.size(); ++k) {
+      vtkTextActor* label = impl_->keyLabels[k];
+      label->SetInput((" " + key[k].label + " ").c_str());
+      styleText(label, s, small, VTK_TEXT_LEFT);
+      label->GetTextProperty()->SetVerticalJustificationToCentered();
+      label->SetDisplayPosition(x0 + size + margin / 2, yTop - static_cast<int>(k) * pitch - size / 2);
+    }
   }
 }
 

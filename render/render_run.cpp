@@ -15,6 +15,12 @@
 #include "engine/io/run_reader.h"
 #include "render/background_png_writer.h"
 #include "render/movie_writer.h"
+#include "render/overlays.h"
+
+#include <vtkImageData.h>
+
+#include <cmath>
+#include <optional>
 #include "render/run_plots.h"
 
 namespace chipdem::render {
@@ -56,6 +62,25 @@ std::vector<int> FrameRange::resolve(int count) const {
   std::vector<int> out;
   for (int k = first; k <= std::min(lastIdx, count - 1); k += step) out.push_back(k);
   return out;
+}
+
+std::pair<double, double> parseScalarRange(const std::string& text) {
+  static const std::regex re(R"(\s*([-+0-9.eE]+)\s*:\s*([-+0-9.eE]+)\s*)");
+  std::smatch m;
+  const std::string expected = " (expected MIN:MAX with MIN < MAX, e.g. 0:5 or -500:500)";
+  if (!std::regex_match(text, m, re)) throw RenderInputError("bad --range \"" + text + "\"" + expected);
+  double lo = 0, hi = 0;
+  try {
+    std::size_t a = 0, b = 0;
+    lo = std::stod(m[1], &a);
+    hi = std::stod(m[2], &b);
+    if (a != m[1].length() || b != m[2].length()) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw RenderInputError("bad --range \"" + text + "\": not two numbers" + expected);
+  }
+  if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi))
+    throw RenderInputError("bad --range \"" + text + "\": MIN must be below MAX" + expected);
+  return {lo, hi};
 }
 
 void parseImageSize(const std::string& text, int& w, int& h) {
@@ -119,6 +144,19 @@ RenderRunResult renderRunFrames(const std::string& path, const RenderRunOptions&
     throw RenderInputError("image size must be at least 1x1, got " +
                            std::to_string(opt.render.width_px) + "x" +
                            std::to_string(opt.render.height_px));
+  const ColorMode* mode = findColorMode(opt.render.color_mode);
+  if (opt.render.scalar_range && !mode->has_legend)
+    throw RenderInputError("--range applies to the modes with a colour bar (damage, velocity, stress), not --color " +
+                           mode->name);
+  if (opt.camera_options_given && !mode->style.bonded_continuum)
+    throw RenderInputError("--exposure-us, --camera-fps, --sensor-noise, --vignetting and --noise-seed apply to "
+                           "--color camera, not --color " + mode->name);
+  validateCameraOptions(opt.render.camera);
+  const bool beside = !opt.beside.source.empty() || opt.beside.um_per_px != 0;
+  if (beside) validateBesideOptions(opt.beside);
+  if (beside && 2L * opt.render.width_px > 16384)
+    throw RenderInputError("--beside doubles the width: --size " + std::to_string(opt.render.width_px) +
+                           " wide gives " + std::to_string(2 * opt.render.width_px) + ", more than 16384");
   const FrameRange range = FrameRange::parse(opt.frames);
   if (!opt.movie_path.empty() && !(opt.fps > 0))
     throw RenderInputError("frame rate must be positive, got " + std::to_string(opt.fps));
@@ -132,6 +170,28 @@ RenderRunResult renderRunFrames(const std::string& path, const RenderRunOptions&
     } catch (const MovieError& e) {
       throw RenderInputError(e.what());
     }
+  }
+
+  // The camera frames: listed and checked, and the span of the simulated frames matched, before
+  // the first frame is drawn. A movie is decoded into a hidden folder removed at the end.
+  const fs::path decoded = fs::path(opt.out_dir) / (".beside-frames-" + std::to_string(::getpid()));
+  struct RemoveDecoded {
+    fs::path path;
+    ~RemoveDecoded() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  } removeDecoded{decoded};
+  std::optional<CameraFrames> cameraFrames;
+  BesideOptions besideOpt = opt.beside;
+  const double runSpeed = reader.staticData().geometry.cutting_speed_m_per_s;
+  if (beside) {
+    cameraFrames.emplace(opt.beside.source, decoded.string());
+    const double first = reader.readFrame(frames.front()).cut_length_m;
+    const double last = frames.size() > 1 ? reader.readFrame(frames.back()).cut_length_m : first;
+    if (besideOpt.frame_rate_per_s > 0 && std::isnan(besideOpt.first_cut_um)) besideOpt.first_cut_um = first * 1e6;
+    if (besideOpt.frame_rate_per_s > 0) matchCameraFrames({first, last}, cameraFrames->size(), besideOpt, runSpeed);
+    else matchCameraFrames(std::vector<double>(frames.size(), first), cameraFrames->size(), besideOpt, runSpeed);
   }
 
   const auto bonds = reader.readBonds();
@@ -148,6 +208,7 @@ RenderRunResult renderRunFrames(const std::string& path, const RenderRunOptions&
   // the encoding in the loop (the default run's 63 frames, 1280x720); 3 writers gave no more.
   BackgroundPngWriter writer(std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, 8));
   result.frames_asked = static_cast<int>(frames.size());
+  std::size_t drawn = 0;
   for (int k : frames) {
     if (opt.stop_requested && opt.stop_requested->load()) {
       result.interrupted = true;
@@ -155,7 +216,18 @@ RenderRunResult renderRunFrames(const std::string& path, const RenderRunOptions&
     }
     const io::FrameState frame = reader.readFrame(k);
     const std::string file = (fs::path(opt.out_dir) / frameFileName(k)).string();
-    written(writer.write(renderer.render(reader.staticData(), frame), file));
+    vtkSmartPointer<vtkImageData> image = renderer.render(reader.staticData(), frame);
+    if (cameraFrames) {
+      const std::size_t c = besideOpt.frame_rate_per_s > 0
+                                ? matchCameraFrames({frame.cut_length_m}, cameraFrames->size(), besideOpt, runSpeed)[0]
+                                : drawn;
+      const ViewWindow& view = renderer.lastView();
+      const std::string caption = "camera: " + fs::path(cameraFrames->files()[c]).filename().string();
+      image = composeBeside(image, view.width_um / opt.render.width_px, cameraFrames->read(c), besideOpt.um_per_px,
+                            niceScaleBarLength_um(view.width_um), caption);
+    }
+    ++drawn;
+    written(writer.write(image, file));
   }
   for (const std::string& file : writer.finish()) written(file);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "render/beside.h"
 #include "render/frame_renderer.h"
 
 namespace chipdem::render {
@@ -24,6 +25,9 @@ struct FrameRange {
 // --size "WxH" (e.g. 1280x720); throws RenderInputError for bad syntax or a zero/negative size.
 void parseImageSize(const std::string& text, int& width_px, int& height_px);
 
+// --range "MIN:MAX" (MIN < MAX, finite); throws RenderInputError for bad syntax or order.
+std::pair<double, double> parseScalarRange(const std::string& text);
+
 // The output folder cannot be created or written (exit 4, as for every command).
 class OutputFolderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -38,6 +42,12 @@ struct RenderRunOptions {
   std::ostream* log = nullptr;    // progress lines (null: quiet)
   // Set (SIGINT, SIGTERM): no frame is begun after it; the frames begun are finished, no movie.
   const std::atomic<bool>* stop_requested = nullptr;
+  // The user named a camera option (--exposure-us, --camera-fps, --sensor-noise, --vignetting,
+  // --noise-seed): an error with another colour mode.
+  bool camera_options_given = false;
+  // --beside: the user's camera frames beside the simulated ones (source empty: none). The
+  // frames written are then the pairs, and so is the movie.
+  BesideOptions beside;
 };
 
 struct RenderRunResult {

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
+#include <vector>
 
 namespace chipdem::render {
 
@@ -47,12 +50,6 @@ SyntheticRun makeSyntheticCut(const SyntheticCutOptions& o) {
   const double alpha = o.clearance_angle_deg * kPi / 180.0;
   const double vc = o.cutting_speed_m_per_s;
   const double rowPitch = d * std::sqrt(3.0) / 2.0;
-  // Fibre stripes across the fibre direction: 3 rows fibre, 2 rows matrix (about 60 % fibre).
-  const double nx = -std::sin(theta), ny = std::cos(theta);
-  auto isFibre = [&](double x, double y) {
-    const double c = (x * nx + y * ny) / (5 * rowPitch);
-    return c - std::floor(c) < 0.6;
-  };
 
   auto add = [&](double x, double y, bool fibre, bool clamped, double dmg, double vx, double vy,
                  double stress) {
@@ -67,23 +64,38 @@ SyntheticRun makeSyntheticCut(const SyntheticCutOptions& o) {
     f.stress_MPa.push_back(static_cast<float>(stress));
   };
 
+  // Lattice rows run along the fibres (as the engine's lattice builder lays them): u along the
+  // fibre, v across it; a row is fibre or matrix (3 fibre rows, 2 matrix rows: 60 % fibre).
+  const double cu = std::cos(theta), su = std::sin(theta);
+  auto fibreRow = [](long row) { return ((row % 5) + 5) % 5 < 3; };
+  std::vector<long> rowOf;   // per disc: lattice row (within its body)
+  std::vector<int> bodyOf;   // per disc: 0 workpiece, 1 chip
+  auto tag = [&](long row, int body) {
+    rowOf.push_back(row);
+    bodyOf.push_back(body);
+  };
+
   // Workpiece: everything below the free surface, minus what the tool has already removed
   // (x < tool, above the machined surface) and minus the tool body itself.
-  const long rows = static_cast<long>(H / rowPitch);
-  const long cols = static_cast<long>(W / d);
-  for (long j = 0; j <= rows; ++j) {
-    for (long i = 0; i <= cols; ++i) {
-      double x = i * d + (j % 2 ? r : 0) + 0.04 * d * jitter(i, j, 1);
-      double y = j * rowPitch + 0.04 * d * jitter(i, j, 2);
-      if (x > W || y > H) continue;
+  double uMin = INFINITY, uMax = -INFINITY, vMin = INFINITY, vMax = -INFINITY;
+  for (const auto& [cx, cy] : {std::pair{0.0, 0.0}, {W, 0.0}, {0.0, H}, {W, H}}) {
+    uMin = std::min(uMin, cx * cu + cy * su), uMax = std::max(uMax, cx * cu + cy * su);
+    vMin = std::min(vMin, -cx * su + cy * cu), vMax = std::max(vMax, -cx * su + cy * cu);
+  }
+  for (long j = static_cast<long>(std::floor(vMin / rowPitch)); j * rowPitch <= vMax; ++j) {
+    for (long i = static_cast<long>(std::floor(uMin / d)) - 1; i * d <= uMax + d; ++i) {
+      const double u = i * d + (j % 2 ? r : 0) + 0.04 * d * jitter(i, j, 1);
+      const double v = j * rowPitch + 0.04 * d * jitter(i, j, 2);
+      const double x = u * cu - v * su, y = u * su + v * cu;
+      if (x < 0 || y < 0 || x > W || y > H) continue;
       // Removed by the cut so far (x behind the tool above the machined surface) or inside the
       // tool (in front of the rake face).
       const double xFace = toolX + 5.0 - std::max(0.0, y - ySurf - 5.0) * std::tan(gamma);
       if (y > ySurf - 0.3 * r && x < std::max(toolX, xFace) + 0.6 * d) continue;
       // A crack ahead of and below the edge along the fibres (typical of 45 deg cuts).
       const double ex = x - toolX, ey = y - ySurf;
-      const double along = ex * std::cos(theta) + ey * std::sin(theta);
-      const double across = -ex * std::sin(theta) + ey * std::cos(theta);
+      const double along = ex * cu + ey * su;
+      const double across = -ex * su + ey * cu;
       if (along < 0 && along > -1.2 * doc && std::fabs(across) < 0.45 * d) continue;
       const double dist = std::hypot(ex, ey);
       double dmg = std::exp(-dist / (0.35 * doc));
@@ -98,49 +110,84 @@ SyntheticRun makeSyntheticCut(const SyntheticCutOptions& o) {
       const double stress = -900 * std::exp(-dist / (0.3 * doc)) * (ex > 0 ? 1.0 : -0.4) +
                             40 * jitter(i, j, 3);
       const bool clamped = y < 3 * d || x > W - 3 * d;
-      add(x, y, isFibre(x, y), clamped, dmg, vx, vy, clamped ? 0 : stress);
+      add(x, y, fibreRow(j), clamped, dmg, vx, vy, clamped ? 0 : stress);
+      tag(j, 0);
     }
   }
-  const std::size_t workpieceCount = run.radius_m.size();
 
-  // Chip: a band 1.4 doc thick along the rake face, curling back over the tool.
+  // Chip: a band 1.4 doc thick along the rake face, curling back over the tool; its rows run
+  // along the band.
   const double tc = 1.4 * doc;
   const double ux = -std::sin(gamma), uy = std::cos(gamma);  // up the rake face
   const double vx0 = std::cos(gamma), vy0 = std::sin(gamma);  // away from the face
   const double chipLen = 2.4 * doc;
   const double er0 = 5.0 + 0.6 * d;  // edge radius + clearance from the face
-  const long nu = static_cast<long>(chipLen / rowPitch), nv = static_cast<long>(tc / d);
-  for (long a = 0; a <= nu; ++a) {
-    for (long b = 0; b <= nv; ++b) {
-      const double u = a * rowPitch + 0.8 * doc;
-      const double v = b * d + (a % 2 ? r : 0) + 0.05 * d * jitter(a, b, 4);
+  const long nu = static_cast<long>(chipLen / d), nv = static_cast<long>(tc / rowPitch);
+  for (long b = 0; b <= nv; ++b) {
+    for (long a = 0; a <= nu; ++a) {
+      const double u = a * d + (b % 2 ? r : 0) + 0.8 * doc;
+      const double v = b * rowPitch + 0.05 * d * jitter(a, b, 4);
       // Curl: the band bends backwards (towards -x) with growing u.
       const double curl = 0.22 * std::max(0.0, u - 1.2 * doc) / doc;
-      const double cu = std::cos(curl), su = std::sin(curl);
-      const double dx = ux * cu - uy * su, dy = ux * su + uy * cu;
-      const double nxv = vx0 * cu - vy0 * su, nyv = vx0 * su + vy0 * cu;
+      const double cc = std::cos(curl), sc = std::sin(curl);
+      const double dx = ux * cc - uy * sc, dy = ux * sc + uy * cc;
+      const double nxv = vx0 * cc - vy0 * sc, nyv = vx0 * sc + vy0 * cc;
       double x = toolX + er0 + (u - 0.8 * doc) * dx + 0.8 * doc * ux + v * nxv;
       double y = ySurf + er0 + (u - 0.8 * doc) * dy + 0.8 * doc * uy + v * nyv;
       // Segments: a gap every 0.9 doc along the band (sheared-off fibre blocks).
       const double seg = u / (0.9 * doc);
       if (seg - std::floor(seg) < 0.06) continue;
-      const bool fibre = isFibre(u * 0.7 + 13 * d, v * 1.3);
       const double dmg = 0.25 + 0.5 * std::exp(-v / (0.3 * tc)) + 0.1 * jitter(a, b, 5);
       const double speed = vc * (0.55 + 0.1 * v / tc);
-      add(x, y, fibre, false, dmg, speed * dx + vc * 0.3, speed * dy,
+      add(x, y, fibreRow(b), false, dmg, speed * dx + vc * 0.3, speed * dy,
           250 * std::sin(u / doc * 2.5) + 30 * jitter(a, b, 6));
+      tag(b, 1);
     }
   }
 
-  // Broken interface bonds in the chip root and along the crack.
-  for (std::size_t k = 0; k + 1 < run.radius_m.size(); ++k) {
-    const bool chip = k >= workpieceCount;
-    if (f.damage[k] > 0.55 && run.kind[k] != run.kind[k + 1] && !chip) {
-      s.bonds.i.push_back(static_cast<std::int32_t>(k));
-      s.bonds.j.push_back(static_cast<std::int32_t>(k + 1));
-      s.bonds.type.push_back(2);
-      s.bonds.broken_time_s.push_back(10e-6);
-      s.bonds.failure_mode.push_back(1);
+  // The bond network: neighbours within 1.2 diameters in the same body. Along a fibre row
+  // between fibre discs a fibre bond, between matrix discs a matrix bond, else an interface
+  // bond (the engine's rule). Bonds between damaged discs are broken by the frame's time, more
+  // often matrix and interface bonds than fibre bonds.
+  {
+    const std::size_t n = run.radius_m.size();
+    const double cell = 1.2 * d;
+    const long gx = static_cast<long>(W / cell) + 3, gy = static_cast<long>(2.5 * H / cell) + 3;
+    auto cellOf = [&](std::size_t k) {
+      const long cx = std::clamp(static_cast<long>(f.position_m[k][0] * 1e6 / cell) + 1, 0L, gx - 1);
+      const long cy = std::clamp(static_cast<long>(f.position_m[k][1] * 1e6 / cell) + 1, 0L, gy - 1);
+      return cy * gx + cx;
+    };
+    std::vector<std::size_t> start(static_cast<std::size_t>(gx * gy) + 1, 0), order(n);
+    for (std::size_t k = 0; k < n; ++k) ++start[static_cast<std::size_t>(cellOf(k)) + 1];
+    for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t k = 0; k < n; ++k) order[fill[static_cast<std::size_t>(cellOf(k))]++] = k;
+    for (std::size_t k = 0; k < n; ++k) {
+      const long c = cellOf(k), cx = c % gx, cy = c / gx;
+      for (long oy = -1; oy <= 1; ++oy)
+        for (long ox = -1; ox <= 1; ++ox) {
+          const long nx2 = cx + ox, ny2 = cy + oy;
+          if (nx2 < 0 || ny2 < 0 || nx2 >= gx || ny2 >= gy) continue;
+          const auto cc = static_cast<std::size_t>(ny2 * gx + nx2);
+          for (std::size_t q = start[cc]; q < start[cc + 1]; ++q) {
+            const std::size_t m = order[q];
+            if (m <= k || bodyOf[m] != bodyOf[k]) continue;
+            const double ddx = (f.position_m[m][0] - f.position_m[k][0]) * 1e6;
+            const double ddy = (f.position_m[m][1] - f.position_m[k][1]) * 1e6;
+            if (ddx * ddx + ddy * ddy > cell * cell) continue;
+            const bool fk = run.kind[k] == 0, fm = run.kind[m] == 0;
+            const std::uint8_t type = fk && fm && rowOf[k] == rowOf[m] ? 0 : (!fk && !fm ? 1 : 2);
+            const double share = type == 0 ? 0.25 : type == 1 ? 0.5 : 0.7;
+            const bool broken = std::min(f.damage[k], f.damage[m]) > 0.55 &&
+                                0.5 * (jitter(static_cast<long>(k), static_cast<long>(m), 9) + 1) < share;
+            s.bonds.i.push_back(static_cast<std::int32_t>(k));
+            s.bonds.j.push_back(static_cast<std::int32_t>(m));
+            s.bonds.type.push_back(type);
+            s.bonds.broken_time_s.push_back(broken ? 10e-6 : std::nan(""));
+            s.bonds.failure_mode.push_back(broken ? 1 : 0);
+          }
+        }
     }
   }
 

@@ -1,7 +1,9 @@
 #pragma once
 // A deterministic, synthetic mid-cut state built in code (no file, no engine): a hexagonally
 // packed UD workpiece with fibre/matrix stripes, a chip curling up the rake face, damage,
-// velocity and stress fields, a tool outline and a few broken interface bonds. Used by the
+// velocity and stress fields, a tool outline and the bond network (lattice rows along the fibres,
+// fibre, matrix and interface bonds as the engine lays them; those between damaged discs broken
+// by the frame's time). Used by the
 // image-regression tests, the benchmark and for trying colour modes without a run.
 #include "engine/io/run_reader.h"
 

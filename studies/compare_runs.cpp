@@ -1,5 +1,5 @@
 #include "studies/compare_runs.h"
-#include "studies/image_compose.h"
+#include "render/image_compose.h"
 #include "studies/json_text.h"
 
 #include <vtkImageData.h>
@@ -28,6 +28,10 @@
 namespace chipdem::studies {
 
 namespace fs = std::filesystem;
+
+using render::blankRgb;
+using render::blit;
+using render::drawLabel;
 
 namespace {
 

@@ -1,5 +1,5 @@
 #include "studies/contact_sheet.h"
-#include "studies/image_compose.h"
+#include "render/image_compose.h"
 
 #include <vtkImageData.h>
 #include <vtkStdString.h>
@@ -15,6 +15,10 @@
 #include "render/frame_renderer.h"
 
 namespace chipdem::studies {
+
+using render::blankRgb;
+using render::blit;
+using render::drawLabel;
 
 namespace {
 

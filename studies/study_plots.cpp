@@ -7,6 +7,8 @@
 #include <set>
 
 #include "engine/scene/number_format.h"
+#include "render/frame_renderer.h"
+#include "render/image_compose.h"
 #include "studies/accuracy_table.h"
 
 namespace chipdem::studies {
@@ -52,14 +54,41 @@ std::vector<std::pair<std::string, Curve>> curvesOf(const StudySummary& s, std::
   return curves;
 }
 
-render::PlotSeries seriesOf(const std::string& force, const std::string& label, const Curve& curve, bool thrust) {
+// A standard error that is not known is drawn as no bar (NaN).
+double knownError(double sem) { return std::isfinite(sem) && sem > 0 ? sem : std::nan(""); }
+
+// F_c as circles, F_t as crosses, each drawn `offset` to its side of x so neither hides the other.
+render::PlotSeries seriesOf(const std::string& force, const std::string& label, const Curve& curve, bool thrust,
+                            double offset) {
   render::PlotSeries series;
   series.name = force + (label.empty() ? "" : ", " + label);
   series.style = render::PlotSeries::Style::kLineAndPoints;
+  series.marker = thrust ? render::PlotSeries::Marker::kCross : render::PlotSeries::Marker::kCircle;
+  series.x_offset = thrust ? offset : -offset;
   for (const auto& [x, row] : curve.points) {
     series.x.push_back(x);
     series.y.push_back(thrust ? row->mean_F_t_N_per_mm : row->mean_F_c_N_per_mm);
-    series.y_error.push_back(thrust ? row->std_F_t_N_per_mm : row->std_F_c_N_per_mm);
+    series.y_error.push_back(knownError(thrust ? row->sem_F_t_N_per_mm : row->sem_F_c_N_per_mm));
+  }
+  return series;
+}
+
+// F_t / F_c of each case, its standard error from the two (independent errors assumed).
+render::PlotSeries ratioSeriesOf(const std::string& label, const Curve& curve) {
+  render::PlotSeries series;
+  series.name = "F_t/F_c" + (label.empty() ? "" : ", " + label);
+  series.style = render::PlotSeries::Style::kLineAndPoints;
+  series.marker = render::PlotSeries::Marker::kCircle;
+  for (const auto& [x, row] : curve.points) {
+    const double fc = row->mean_F_c_N_per_mm, ft = row->mean_F_t_N_per_mm;
+    if (!(std::fabs(fc) > 0)) continue;
+    const double r = ft / fc;
+    const double ec = knownError(row->sem_F_c_N_per_mm), et = knownError(row->sem_F_t_N_per_mm);
+    series.x.push_back(x);
+    series.y.push_back(r);
+    series.y_error.push_back(std::isfinite(ec) && std::isfinite(et) && ft != 0
+                                 ? std::fabs(r) * std::hypot(ec / fc, et / ft)
+                                 : std::nan(""));
   }
   return series;
 }
@@ -80,6 +109,8 @@ std::vector<render::PlotSeries> measuredSeries(const StudySummary& s, std::size_
       it->style = render::PlotSeries::Style::kPoints;
       it->marker = thrust ? render::PlotSeries::Marker::kSquare : render::PlotSeries::Marker::kDiamond;
       it->marker_size = 12;
+      // Their own style: large markers, no line, in black (F_c) and grey (F_t).
+      it->color = thrust ? render::Rgb8{110, 110, 110} : render::Rgb8{0, 0, 0};
     }
     bool drawn = false;
     for (std::size_t k = 0; k < it->x.size(); ++k) drawn = drawn || (it->x[k] == row.parameter_value[x] && it->y[k] == y);
@@ -93,7 +124,7 @@ void withForceMargin(render::LinePlot& plot) {
   double lo = INFINITY, hi = -INFINITY;
   for (const render::PlotSeries& series : plot.series())
     for (std::size_t k = 0; k < series.y.size(); ++k) {
-      const double e = k < series.y_error.size() ? series.y_error[k] : 0;
+      const double e = k < series.y_error.size() && std::isfinite(series.y_error[k]) ? series.y_error[k] : 0;
       lo = std::min(lo, series.y[k] - e), hi = std::max(hi, series.y[k] + e);
     }
   const double margin = hi > lo ? 0.05 * (hi - lo) : 1;
@@ -106,7 +137,15 @@ std::string titleFor(const std::string& key, ForceComponent which) {
                                                                  : "Thrust force F_t";
   std::string what = parameterTitle(key);
   what = what.substr(0, what.find(" ("));
-  return forces + " vs " + what + " (steady-state mean, error bars: std)";
+  return forces + " vs " + what + " (steady-state mean; bars: standard error)";
+}
+
+// A twentieth of the x span between F_c and F_t at one x.
+double componentOffset(const StudySummary& s, std::size_t x) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const SummaryRow& row : s.rows)
+    if (plotted(row, x)) lo = std::min(lo, row.parameter_value[x]), hi = std::max(hi, row.parameter_value[x]);
+  return hi > lo ? 0.012 * (hi - lo) : 0.0;
 }
 
 }  // namespace
@@ -147,16 +186,18 @@ render::LinePlot forceVersusParameter(const StudySummary& s, std::size_t x, Forc
   render::LinePlot plot(titleFor(s.parameter_keys[x], which), parameterTitle(s.parameter_keys[x]),
                         "force per unit width (N/mm)");
   double lo = INFINITY, hi = -INFINITY;
+  const double offset = which == ForceComponent::kBoth ? componentOffset(s, x) : 0.0;
   for (const auto& [label, curve] : curvesOf(s, x)) {
     for (const auto& point : curve.points) lo = std::min(lo, point.first), hi = std::max(hi, point.first);
-    if (which != ForceComponent::kThrust) plot.add(seriesOf("F_c", label, curve, false));
-    if (which != ForceComponent::kCutting) plot.add(seriesOf("F_t", label, curve, true));
+    if (which != ForceComponent::kThrust) plot.add(seriesOf("F_c", label, curve, false, offset));
+    if (which != ForceComponent::kCutting) plot.add(seriesOf("F_t", label, curve, true, offset));
   }
   bool any_measured = false;
   for (bool thrust : {false, true}) {
     if (which == (thrust ? ForceComponent::kCutting : ForceComponent::kThrust)) continue;
     for (render::PlotSeries& measured : measuredSeries(s, x, thrust)) {
       for (double v : measured.x) lo = std::min(lo, v), hi = std::max(hi, v);
+      measured.x_offset = thrust ? offset : -offset;
       plot.add(std::move(measured));
       any_measured = true;
     }
@@ -167,15 +208,55 @@ render::LinePlot forceVersusParameter(const StudySummary& s, std::size_t x, Forc
   return plot;
 }
 
+render::LinePlot ratioVersusParameter(const StudySummary& s, std::size_t x) {
+  std::string what = parameterTitle(s.parameter_keys[x]);
+  what = what.substr(0, what.find(" ("));
+  render::LinePlot plot("Force ratio F_t/F_c vs " + what + " (bars: standard error)", parameterTitle(s.parameter_keys[x]),
+                        "F_t / F_c");
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& [label, curve] : curvesOf(s, x)) {
+    for (const auto& point : curve.points) lo = std::min(lo, point.first), hi = std::max(hi, point.first);
+    render::PlotSeries series = ratioSeriesOf(label, curve);
+    if (!series.x.empty()) plot.add(std::move(series));
+  }
+  // Measured ratios where a source gives both forces.
+  render::PlotSeries measured;
+  measured.name = "F_t/F_c, measured";
+  measured.style = render::PlotSeries::Style::kPoints;
+  measured.marker = render::PlotSeries::Marker::kDiamond;
+  measured.marker_size = 12;
+  measured.color = render::Rgb8{0, 0, 0};
+  for (const SummaryRow& row : s.rows) {
+    if (!row.has_measured || std::isnan(row.parameter_value[x]) || !(std::fabs(row.measured_F_c_N_per_mm) > 0) ||
+        std::isnan(row.measured_F_t_N_per_mm))
+      continue;
+    const double r = row.measured_F_t_N_per_mm / row.measured_F_c_N_per_mm;
+    bool drawn = false;
+    for (std::size_t k = 0; k < measured.x.size(); ++k) drawn = drawn || (measured.x[k] == row.parameter_value[x] && measured.y[k] == r);
+    if (!drawn) measured.x.push_back(row.parameter_value[x]), measured.y.push_back(r);
+  }
+  if (!measured.x.empty()) plot.add(std::move(measured));
+  if (hi > lo) plot.setXRange(lo - 0.04 * (hi - lo), hi + 0.04 * (hi - lo));
+  withForceMargin(plot);
+  return plot;
+}
+
 std::vector<std::string> writeForcePlots(const StudySummary& s, std::size_t x, const std::string& plots_dir, int w,
                                          int h) {
   namespace fs = std::filesystem;
   fs::create_directories(plots_dir);
   const std::string stem = (fs::path(plots_dir) / plotStem(s.parameter_keys[x])).string();
   const render::LinePlot both = forceVersusParameter(s, x, ForceComponent::kBoth);
-  both.writePng(stem + ".png", w, h);
+  const render::LinePlot ratio = ratioVersusParameter(s, x);
+  // One image: the forces above, their ratio in a panel below.
+  const int top = h * 64 / 100;
+  auto sheet = render::blankRgb(w, h, 255);
+  render::blit(both.render(w, top), sheet, 0, h - top);
+  render::blit(ratio.render(w, h - top), sheet, 0, 0);
+  render::writePng(sheet, stem + ".png");
   both.writeCsv(stem + ".csv");
-  std::vector<std::string> files{stem + ".png", stem + ".csv"};
+  ratio.writeCsv(stem + "_ratio.csv");
+  std::vector<std::string> files{stem + ".png", stem + ".csv", stem + "_ratio.csv"};
   if (curvesOf(s, x).size() <= 3) return files;
   forceVersusParameter(s, x, ForceComponent::kCutting).writePng(stem + "_F_c.png", w, h);
   forceVersusParameter(s, x, ForceComponent::kThrust).writePng(stem + "_F_t.png", w, h);

@@ -1,8 +1,11 @@
 #pragma once
-// DIR/plots/: steady-state F_c and F_t (N/mm, std as error bars) against each swept numeric key
-// that takes more than one value (fibre orientation, rake angle, depth of cut, or any other),
-// one curve per combination of the other swept keys. Only completed cases are plotted; the
-// measured points the rows carry (--measured) are drawn beside them as markers, a series per source.
+// DIR/plots/: steady-state F_c and F_t (N/mm; bars: the standard error of each mean, from batch
+// means, studies/mean_uncertainty.h) against each swept numeric key that takes more than one
+// value (fibre orientation, rake angle, depth of cut, or any other), one curve per combination
+// of the other swept keys; F_c as circles and F_t as crosses, drawn a little to either side of
+// their x so neither hides the other; below them a panel of F_t/F_c. Only completed cases are
+// plotted; the measured points the rows carry (--measured) are drawn beside them as large black
+// or grey markers without a line, a series per source, named in the legend.
 #include <string>
 #include <vector>
 
@@ -30,7 +33,10 @@ std::string plotStem(const std::string& key);
 // combination of the other varying parameters ("rake 10 deg, doc 0.05 mm").
 render::LinePlot forceVersusParameter(const StudySummary& summary, std::size_t x, ForceComponent which);
 
-// Writes <stem>.png and <stem>.csv for parameter x (plus <stem>_F_c.png / _F_t.png when there are
+// F_t/F_c against parameter x, a curve per combination of the others, with the measured ratios.
+render::LinePlot ratioVersusParameter(const StudySummary& summary, std::size_t x);
+
+// Writes <stem>.png (forces above, the ratio below), <stem>.csv and <stem>_ratio.csv for parameter x (plus <stem>_F_c.png / _F_t.png when there are
 // more than three curves per component) into plots_dir; returns the files written.
 std::vector<std::string> writeForcePlots(const StudySummary& summary, std::size_t x, const std::string& plots_dir,
                                          int width_px = 960, int height_px = 540);

@@ -54,6 +54,7 @@ void readRun(const std::string& path, const SceneSpec& scene, SummaryRow& row) {
   const auto summary = run.readSummary();
   if (!summary) return;
   copyRunSummary(*summary, row);
+  row.has_results = true;
   readUncertainty(run, scene, row);
   const ChipMeasures chip = chipMeasures(run, summary->chip_particles);
   row.chip_area_mm2 = chip.chip_area_mm2;

@@ -18,6 +18,9 @@ struct SummaryRow {
   std::vector<double> parameter_value;      // numbers; NaN for names
   std::string status;                       // completed, failed, interrupted, missing
   std::string message;
+  // The case's run.h5 had a /summary: the result columns hold values. Without one (a missing
+  // case, a run killed before its end) summary.csv leaves them empty.
+  bool has_results = false;
   double mean_F_c_N_per_mm = 0, std_F_c_N_per_mm = 0, mean_F_t_N_per_mm = 0, std_F_t_N_per_mm = 0;
   // Standard errors of the steady-state means (batch means, studies/mean_uncertainty.h).
   double sem_F_c_N_per_mm = 0, sem_F_t_N_per_mm = 0;

@@ -17,6 +17,7 @@ struct SummaryColumn {
   std::vector<double> real;
   std::vector<std::int64_t> integer;
   bool nan_as_empty = false;  // a NaN real is written as an empty cell ("no value")
+  std::vector<std::uint8_t> empty;  // per row (or none): 1 when the row has no value here (an empty cell)
 
   // The value of row r as CSV text (reals in shortest round-trip form).
   std::string cell(std::size_t r) const;

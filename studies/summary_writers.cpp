@@ -15,35 +15,54 @@ namespace {
 
 using Row = SummaryRow;
 
+// A completed case always has its results (rows built in code may not set has_results).
+bool noResults(const Row& row) { return !row.has_results && row.status != "completed"; }
+
+// A result of the case's run: empty where the case has none (missing, killed) or it is NaN.
 SummaryColumn realColumn(const StudySummary& s, const std::string& name, double Row::*field) {
-  SummaryColumn column{name, SummaryColumn::Kind::kReal, {}, {}, {}};
+  SummaryColumn column{name, SummaryColumn::Kind::kReal, {}, {}, {}, false, {}};
+  column.nan_as_empty = true;
+  for (const Row& row : s.rows) {
+    column.real.push_back(row.*field);
+    column.empty.push_back(noResults(row));
+  }
+  return column;
+}
+
+// Recorded beside the run (not in it): empty only where it is NaN.
+SummaryColumn caseColumn(const StudySummary& s, const std::string& name, double Row::*field) {
+  SummaryColumn column{name, SummaryColumn::Kind::kReal, {}, {}, {}, false, {}};
+  column.nan_as_empty = true;
   for (const Row& row : s.rows) column.real.push_back(row.*field);
   return column;
 }
 
 // Simulated minus measured: empty where no measured point matches or the case did not complete.
 SummaryColumn measuredDifferenceColumn(const StudySummary& s, const std::string& name, double (Row::*difference)() const) {
-  SummaryColumn column{name, SummaryColumn::Kind::kReal, {}, {}, {}};
+  SummaryColumn column{name, SummaryColumn::Kind::kReal, {}, {}, {}, false, {}};
   column.nan_as_empty = true;
   for (const Row& row : s.rows) column.real.push_back((row.*difference)());
   return column;
 }
 
 SummaryColumn integerColumn(const StudySummary& s, const std::string& name, std::int64_t Row::*field) {
-  SummaryColumn column{name, SummaryColumn::Kind::kInteger, {}, {}, {}};
-  for (const Row& row : s.rows) column.integer.push_back(row.*field);
+  SummaryColumn column{name, SummaryColumn::Kind::kInteger, {}, {}, {}, false, {}};
+  for (const Row& row : s.rows) {
+    column.integer.push_back(row.*field);
+    column.empty.push_back(noResults(row));
+  }
   return column;
 }
 
 SummaryColumn textColumn(const StudySummary& s, const std::string& name, std::string Row::*field) {
-  SummaryColumn column{name, SummaryColumn::Kind::kText, {}, {}, {}};
+  SummaryColumn column{name, SummaryColumn::Kind::kText, {}, {}, {}, false, {}};
   for (const Row& row : s.rows) column.text.push_back(row.*field);
   return column;
 }
 
 // A swept key: numbers when every value is one, else the values as the study wrote them.
 SummaryColumn parameterColumn(const StudySummary& s, std::size_t k) {
-  SummaryColumn column{s.parameter_keys[k], SummaryColumn::Kind::kReal, {}, {}, {}};
+  SummaryColumn column{s.parameter_keys[k], SummaryColumn::Kind::kReal, {}, {}, {}, false, {}};
   for (const Row& row : s.rows) {
     column.real.push_back(row.parameter_value[k]);
     column.text.push_back(row.parameter_text[k]);
@@ -110,6 +129,7 @@ void commit(const std::string& path) {
 }  // namespace
 
 std::string SummaryColumn::cell(std::size_t r) const {
+  if (r < empty.size() && empty[r]) return "";
   switch (kind) {
     case Kind::kText: return csvField(text[r]);
     case Kind::kReal: return nan_as_empty && std::isnan(real[r]) ? "" : formatShortest(real[r]);
@@ -146,7 +166,7 @@ std::vector<SummaryColumn> summaryTable(const StudySummary& s) {
   t.push_back(integerColumn(s, "steps", &Row::steps));
   t.push_back(integerColumn(s, "active_particle_steps", &Row::active_particle_steps));
   t.push_back(realColumn(s, "wall_time_s", &Row::wall_time_s));
-  t.push_back(realColumn(s, "cpu_time_s", &Row::cpu_time_s));
+  t.push_back(caseColumn(s, "cpu_time_s", &Row::cpu_time_s));
   t.push_back(realColumn(s, "particle_steps_per_s", &Row::particle_steps_per_s));
   t.push_back(realColumn(s, "energy_balance_error", &Row::energy_balance_error));
   t.push_back(textColumn(s, "message", &Row::message));

@@ -80,7 +80,12 @@ TEST(RunReader, ReadsSeriesBondsAndSummary) {
   auto b = r.readBonds();
   ASSERT_TRUE(b);
   EXPECT_EQ(b->i, testScene().bonds.i);
-  EXPECT_EQ(b->broken_time_s, testScene().bonds.broken_time_s);
+  ASSERT_EQ(b->broken_time_s.size(), testScene().bonds.broken_time_s.size());
+  for (std::size_t k = 0; k < b->broken_time_s.size(); ++k) {
+    const double want = testScene().bonds.broken_time_s[k];
+    if (std::isnan(want)) EXPECT_TRUE(std::isnan(b->broken_time_s[k])) << k;  // intact
+    else EXPECT_EQ(b->broken_time_s[k], want) << k;
+  }
   auto s = r.readSummary();
   ASSERT_TRUE(s);
   EXPECT_EQ(s->status, "completed");

@@ -1,13 +1,14 @@
-#include "studies/image_compose.h"
+#include "render/image_compose.h"
 
 #include <vtkStdString.h>
 #include <vtkTextProperty.h>
 #include <vtkTextRenderer.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
-namespace chipdem::studies {
+namespace chipdem::render {
 
 vtkSmartPointer<vtkImageData> blankRgb(int width, int height, unsigned char grey) {
   auto image = vtkSmartPointer<vtkImageData>::New();
@@ -35,16 +36,18 @@ void blit(vtkImageData* tile, vtkImageData* sheet, int x0, int y0, double gain) 
 }
 
 // Draws `text` (black) into `sheet` with its lower-left corner near (x0, y0).
-void drawLabel(const std::string& text, vtkImageData* sheet, int x0, int y0, int max_width, int font_size) {
+int drawLabel(const std::string& text, vtkImageData* sheet, int x0, int y0, int max_width, int font_size,
+              const unsigned char* rgb) {
   vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
-  if (!renderer || text.empty()) return;
+  if (!renderer || text.empty()) return 0;
   auto property = vtkSmartPointer<vtkTextProperty>::New();
   property->SetFontSize(font_size);
-  property->SetColor(0, 0, 0);
+  if (rgb) property->SetColor(rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0);
+  else property->SetColor(0, 0, 0);
   property->SetFontFamilyToArial();
   auto label = vtkSmartPointer<vtkImageData>::New();
   int extent[2] = {0, 0};
-  if (!renderer->RenderString(property, vtkStdString(text), label, extent, 72)) return;
+  if (!renderer->RenderString(property, vtkStdString(text), label, extent, 72)) return 0;
   int ld[3], sd[3];
   label->GetDimensions(ld);
   sheet->GetDimensions(sd);
@@ -58,8 +61,29 @@ void drawLabel(const std::string& text, vtkImageData* sheet, int x0, int y0, int
       for (int c = 0; c < 3; ++c) to[c] = static_cast<unsigned char>(to[c] * (1 - alpha) + from[c] * alpha);
     }
   }
+  return std::min({ld[0], extent[0], max_width});
 }
 
-// The case's frame nearest the middle of its cut, or a grey tile when there is none.
+int labelWidth(const std::string& text, int font_size) {
+  vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
+  if (!renderer || text.empty()) return 0;
+  auto property = vtkSmartPointer<vtkTextProperty>::New();
+  property->SetFontFamilyToArial();
+  property->SetFontSize(font_size);
+  int bbox[4] = {0, 0, 0, 0};
+  if (!renderer->GetBoundingBox(property, vtkStdString(text), bbox, 72)) return 0;
+  return bbox[1] - bbox[0] + 1;
+}
 
-}  // namespace chipdem::studies
+void fillRect(vtkImageData* sheet, int x0, int y0, int x1, int y1, const unsigned char* rgb, double opacity) {
+  int sd[3];
+  sheet->GetDimensions(sd);
+  for (int y = std::max(0, y0); y < std::min(y1, sd[1]); ++y)
+    for (int x = std::max(0, x0); x < std::min(x1, sd[0]); ++x) {
+      auto* to = static_cast<unsigned char*>(sheet->GetScalarPointer(x, y, 0));
+      for (int c = 0; c < 3; ++c)
+        to[c] = static_cast<unsigned char>(std::lround(to[c] * (1 - opacity) + rgb[c] * opacity));
+    }
+}
+
+}  // namespace chipdem::render
