@@ -4,6 +4,8 @@
 //   BM_RenderFrame/N/0: the default framing (cutting zone, a few depths of cut around the tool;
 //                       most discs of a large workpiece are outside the view)
 //   BM_RenderFrame/N/1: the whole workpiece in view (every disc rasterised)
+//   BM_RenderFrame/N/2: the default framing, camera mode with a sharp frame (--exposure-us 0):
+//                       the exposure's sub-frames are what /N/0 costs beyond it
 //   BM_WritePng:        PNG encoding of one 1280x720 frame, for the file-writing share
 #include <benchmark/benchmark.h>
 #include <vtkImageData.h>
@@ -32,6 +34,7 @@ void BM_RenderFrame(benchmark::State& state) {
   o.width_px = 1280;
   o.height_px = 720;
   o.color_mode = "camera";
+  if (state.range(1) == 2) o.camera.exposure_s = 0;
   if (state.range(1) == 1)
     o.framing.width_depths_of_cut =
         1.05 * s.run.geometry.workpiece_width_m / s.run.geometry.depth_of_cut_m;
@@ -43,6 +46,7 @@ void BM_RenderFrame(benchmark::State& state) {
     benchmark::DoNotOptimize(img.Get());
   }
   state.counters["discs"] = static_cast<double>(s.run.particleCount());
+  state.counters["subframes"] = r.lastSubframes();
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()),
                                              benchmark::Counter::kIsRate);
 }
@@ -57,7 +61,7 @@ void BM_WritePng(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_RenderFrame)
-    ->ArgsProduct({{10000, 100000, 1000000}, {0, 1}})
+    ->ArgsProduct({{10000, 100000, 1000000}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);

@@ -278,7 +278,8 @@ vtkSmartPointer<vtkImageData> FrameRenderer::render(const io::RunStatic& run,
   int subframes = 1;
   const double exposure = camera ? m.opt.camera.exposure_s : 0.0;
   if (exposure > 0 && frame.velocity_m_per_s.size() == run.particleCount()) {
-    // Enough sub-frames that no copy of a disc lies more than 2 px from the next.
+    // Enough sub-frames that no copy of a disc lies more than 3 px from the next (a disc is 8 to
+    // 12 px across at the default framing, so the copies overlap into a streak).
     double fastest = std::max(0.0, run.geometry.cutting_speed_m_per_s);
     for (std::size_t i = 0; i < run.particleCount(); ++i) {
       const auto& p = frame.position_m[i];
@@ -288,7 +289,7 @@ vtkSmartPointer<vtkImageData> FrameRenderer::render(const io::RunStatic& run,
       if (std::isfinite(speed)) fastest = std::max(fastest, speed);
     }
     const double travel_px = fastest * exposure * kMetresToRenderUnits / umPerPx;
-    subframes = std::clamp(static_cast<int>(std::ceil(travel_px / 2.0)), 1, m.opt.camera.max_subframes);
+    subframes = std::clamp(static_cast<int>(std::ceil(travel_px / 3.0)), 1, m.opt.camera.max_subframes);
   }
   m.last_subframes = subframes;
 

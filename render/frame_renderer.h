@@ -33,7 +33,7 @@ struct CameraOptions {
   double sensor_noise = 0;           // standard deviation of the noise, grey levels (0..255)
   double vignetting = 0;             // darkening in the corners, 0..1
   std::uint32_t noise_seed = 1;
-  int max_subframes = 8;             // sub-frames of the exposure at most
+  int max_subframes = 16;            // sub-frames of the exposure at most (one per 3 px of travel)
 };
 
 // Throws RenderInputError naming the option (--camera-fps, --exposure-us, --sensor-noise,

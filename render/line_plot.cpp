@@ -19,6 +19,7 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -223,7 +224,8 @@ vtkSmartPointer<vtkImageData> LinePlot::render(int w, int h) const {
       vtkPlotPoints::SafeDownCast(pts)->SetMarkerStyle(vtkMarker(s.marker));
       if (s.marker_size > 0) vtkPlotPoints::SafeDownCast(pts)->SetMarkerSize(s.marker_size);
     }
-    if (!s.y_error.empty()) {
+    const bool anyError = std::any_of(s.y_error.begin(), s.y_error.end(), [](double e) { return std::isfinite(e); });
+    if (anyError) {
       // Error bars: one segment per point, drawn as a line plot of point pairs (no poly-line).
       std::vector<double> ex, ey;
       for (std::size_t i = 0; i < s.x.size(); ++i) {

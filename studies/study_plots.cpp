@@ -132,12 +132,12 @@ void withForceMargin(render::LinePlot& plot) {
 }
 
 std::string titleFor(const std::string& key, ForceComponent which) {
-  const std::string forces = which == ForceComponent::kBoth      ? "Cutting and thrust force"
-                             : which == ForceComponent::kCutting ? "Cutting force F_c"
-                                                                 : "Thrust force F_t";
+  const std::string forces = which == ForceComponent::kBoth      ? "Mean F_c and F_t"
+                             : which == ForceComponent::kCutting ? "Mean cutting force F_c"
+                                                                 : "Mean thrust force F_t";
   std::string what = parameterTitle(key);
   what = what.substr(0, what.find(" ("));
-  return forces + " vs " + what + " (steady-state mean; bars: standard error)";
+  return forces + " vs " + what + " (bars: standard error)";
 }
 
 // A twentieth of the x span between F_c and F_t at one x.
@@ -211,7 +211,7 @@ render::LinePlot forceVersusParameter(const StudySummary& s, std::size_t x, Forc
 render::LinePlot ratioVersusParameter(const StudySummary& s, std::size_t x) {
   std::string what = parameterTitle(s.parameter_keys[x]);
   what = what.substr(0, what.find(" ("));
-  render::LinePlot plot("Force ratio F_t/F_c vs " + what + " (bars: standard error)", parameterTitle(s.parameter_keys[x]),
+  render::LinePlot plot("F_t/F_c vs " + what + " (bars: standard error)", parameterTitle(s.parameter_keys[x]),
                         "F_t / F_c");
   double lo = INFINITY, hi = -INFINITY;
   for (const auto& [label, curve] : curvesOf(s, x)) {

@@ -219,7 +219,9 @@ StudyExit writeResults(const StudyRunOptions& o, const PreparedStudy& study, Str
          << " cases completed; wrote " << (fs::path(o.out_dir) / "summary.csv").string() << ", summary.h5, plots/"
          << (accuracy ? ", accuracy.csv, accuracy.md" : "") << (o.render ? ", contact_sheet.png" : "") << "\n";
   if (completed == summary.rows.size()) return StudyExit::kOk;
-  io.err << "chipdem " << o.command_name << ": " << summary.rows.size() - completed << " case(s) did not complete:\n";
+  io.err << "chipdem " << o.command_name << ": " << summary.rows.size() - completed
+         << " case(s) did not complete (plots/ show the " << completed
+         << " that did; their summary.csv cells are empty):\n";
   reportFailures(summary, io);
   return StudyExit::kCasesFailed;
 }

@@ -13,6 +13,7 @@
 #include "render/beside.h"
 #include "render/frame_renderer.h"
 #include "render/image_compose.h"
+#include "render/movie_writer.h"
 #include "render/render_run.h"
 #include "render_test_support.h"
 
@@ -158,6 +159,30 @@ TEST(Beside, CommandWritesThePairsAndNamesBadInput) {
   r = go();
   EXPECT_EQ(r.code, app::kExitBadInput);
   EXPECT_NE(r.err.find("no such file or folder"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace chipdem::render
+
+namespace chipdem::render {
+namespace {
+
+TEST(Beside, MovieIsDecodedByFfmpeg) {
+  if (!ffmpegAvailable()) GTEST_SKIP() << "no ffmpeg on PATH";
+  const std::string frames = cameraFolder("beside_movie_frames", 3);
+  const std::string movie = outputDir() + "/beside_movie.mp4";
+  std::vector<std::string> files;
+  for (int k = 0; k < 3; ++k) files.push_back(frames + "/cam_00" + std::to_string(k) + ".png");
+  writeMovie(files, movie, 25);
+  const std::string work = outputDir() + "/beside_movie_decoded";
+  fs::remove_all(work);
+  const CameraFrames decoded(movie, work);
+  EXPECT_EQ(decoded.size(), 3u);
+  EXPECT_EQ(decoded.width(), 400);
+  EXPECT_EQ(decoded.height(), 300);
+  std::ofstream(outputDir() + "/beside_not_a_movie.mp4") << "garbage";
+  EXPECT_NE(errorOf([&] { CameraFrames(outputDir() + "/beside_not_a_movie.mp4", work + "2"); }).find("ffmpeg could not decode"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 
 #include "render/frame_renderer.h"
 #include "studies/study_plots.h"
+#include "studies/summary_columns.h"
 
 namespace chipdem::studies {
 namespace {
@@ -37,6 +38,8 @@ StudySummary syntheticSummary() {
       row.std_F_c_N_per_mm = 0.05 + 0.03 * std::cos(t) * std::cos(t);
       row.mean_F_t_N_per_mm = 0.25 + 0.2 * std::sin(2 * t) - 0.005 * rake;
       row.std_F_t_N_per_mm = 0.04;
+      row.sem_F_c_N_per_mm = 0.4 * row.std_F_c_N_per_mm;
+      row.sem_F_t_N_per_mm = 0.4 * row.std_F_t_N_per_mm;
       s.rows.push_back(row);
     }
   }
@@ -106,10 +109,46 @@ TEST(StudyPlot, WritesPngAndCsvPerVaryingParameter) {
   const fs::path dir = fs::path(CHIPDEM_STUDY_TEST_OUT) / "plots_synthetic";
   fs::remove_all(dir);
   const auto files = writeStudyPlots(syntheticSummary(), dir.string(), 320, 180);
-  for (const char* name : {"force_vs_orientation.png", "force_vs_orientation.csv", "force_vs_rake.png",
+  for (const char* name : {"force_vs_orientation.png", "force_vs_orientation.csv", "force_vs_orientation_ratio.csv", "force_vs_rake.png",
                            "force_vs_rake.csv", "force_vs_rake_F_c.png", "force_vs_rake_F_t.png"})
     EXPECT_TRUE(fs::exists(dir / name)) << name;
   EXPECT_FALSE(fs::exists(dir / "force_vs_depth.png"));
+}
+
+TEST(StudyPlot, ComponentsOffsetWithDistinctMarkersStandardErrorsAndARatioPanel) {
+  const StudySummary s = syntheticSummary();
+  const render::LinePlot plot = forceVersusParameter(s, 0, ForceComponent::kBoth);
+  const render::PlotSeries& fc = plot.series()[0];
+  const render::PlotSeries& ft = plot.series()[1];
+  EXPECT_NE(fc.marker, ft.marker);
+  EXPECT_LT(fc.x_offset, 0);
+  EXPECT_GT(ft.x_offset, 0);
+  EXPECT_DOUBLE_EQ(fc.y_error[1], s.rows[1].sem_F_c_N_per_mm);  // standard errors, not std
+  const render::LinePlot ratio = ratioVersusParameter(s, 0);
+  ASSERT_EQ(ratio.series().size(), 2u);  // one per rake angle
+  const SummaryRow& r = s.rows[3];
+  const double want = r.mean_F_t_N_per_mm / r.mean_F_c_N_per_mm;
+  EXPECT_DOUBLE_EQ(ratio.series()[0].y[3], want);
+  EXPECT_NEAR(ratio.series()[0].y_error[3],
+              want * std::hypot(r.sem_F_c_N_per_mm / r.mean_F_c_N_per_mm, r.sem_F_t_N_per_mm / r.mean_F_t_N_per_mm), 1e-12);
+}
+
+TEST(StudySummaryCsv, MissingResultsAreEmptyCellsNotZeros) {
+  StudySummary s = syntheticSummary();
+  s.rows[1].status = "missing";
+  s.rows[1].has_results = false;
+  s.rows[1].mean_F_c_N_per_mm = 0;
+  s.rows[1].cpu_time_s = std::nan("");
+  const auto table = summaryTable(s);
+  for (const SummaryColumn& column : table) {
+    if (column.name == "case_id" || column.name == "status" || column.name == "message" ||
+        column.name.find('.') != std::string::npos)
+      continue;
+    EXPECT_EQ(column.cell(1), "") << column.name << " of a missing case";
+  }
+  for (const SummaryColumn& column : table) {
+    if (column.name == "F_c_mean_N_per_mm") EXPECT_NE(column.cell(0), "");
+  }
 }
 
 }  // namespace
