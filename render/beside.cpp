@@ -40,7 +40,9 @@ std::vector<std::string> pngsIn(const fs::path& dir) {
 }  // namespace
 
 void validateBesideOptions(const BesideOptions& o) {
-  if (o.source.empty()) throw RenderInputError("--beside needs a folder of PNG frames or a movie file");
+  if (o.source.empty())
+    throw RenderInputError("--beside-scale, --beside-fps, --beside-cut-speed and --beside-first-cut-um need --beside "
+                           "DIR_OR_MOVIE: a folder of PNG frames or a movie file");
   if (!(o.um_per_px > 0) || !std::isfinite(o.um_per_px))
     throw RenderInputError(o.um_per_px == 0 ? "--beside needs --beside-scale UM_PER_PX: the micrometres one pixel of "
                                               "the camera frames spans (from a scale bar or a graticule in them)"

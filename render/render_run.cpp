@@ -74,7 +74,7 @@ std::pair<double, double> parseScalarRange(const std::string& text) {
     std::size_t a = 0, b = 0;
     lo = std::stod(m[1], &a);
     hi = std::stod(m[2], &b);
-    if (a != m[1].length() || b != m[2].length()) throw std::invalid_argument("trailing");
+    if (a != m[1].str().size() || b != m[2].str().size()) throw std::invalid_argument("trailing");
   } catch (const std::exception&) {
     throw RenderInputError("bad --range \"" + text + "\": not two numbers" + expected);
   }
@@ -152,7 +152,8 @@ RenderRunResult renderRunFrames(const std::string& path, const RenderRunOptions&
     throw RenderInputError("--exposure-us, --camera-fps, --sensor-noise, --vignetting and --noise-seed apply to "
                            "--color camera, not --color " + mode->name);
   validateCameraOptions(opt.render.camera);
-  const bool beside = !opt.beside.source.empty() || opt.beside.um_per_px != 0;
+  const bool beside = !opt.beside.source.empty() || opt.beside.um_per_px != 0 || opt.beside.frame_rate_per_s != 0 ||
+                      opt.beside.cutting_speed_m_per_s != 0 || !std::isnan(opt.beside.first_cut_um);
   if (beside) validateBesideOptions(opt.beside);
   if (beside && 2L * opt.render.width_px > 16384)
     throw RenderInputError("--beside doubles the width: --size " + std::to_string(opt.render.width_px) +

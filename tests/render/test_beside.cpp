@@ -116,6 +116,9 @@ TEST(Beside, PairsAtEqualCutLength) {
   BesideOptions none;
   none.source = "x";
   EXPECT_NE(errorOf([&] { validateBesideOptions(none); }).find("--beside-scale UM_PER_PX"), std::string::npos);
+  BesideOptions noSource;
+  noSource.frame_rate_per_s = 1000;
+  EXPECT_NE(errorOf([&] { validateBesideOptions(noSource); }).find("need --beside DIR_OR_MOVIE"), std::string::npos);
 }
 
 struct Result {
