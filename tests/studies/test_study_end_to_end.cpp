@@ -172,14 +172,32 @@ TEST(StudyResume, KilledCaseIsRerunAndCaseCollectMatchesAPlainRun) {
   std::ostringstream ids;
   ASSERT_EQ(listStudyCases(kSmoke, ids, err), StudyExit::kOk);
   std::istringstream lines(ids.str());
-  for (std::string id; std::getline(lines, id);) {
-    StudyRunOptions one = optionsFor(kSmoke, array, &err);
-    one.only_case = id;
-    ASSERT_EQ(runStudy(one), StudyExit::kOk) << id << ": " << err.str();
-  }
-  EXPECT_FALSE(fs::exists(array + "/summary.csv"));  // --case writes no summary
+  std::vector<std::string> all;
+  for (std::string id; std::getline(lines, id);) all.push_back(id);
   StudyRunOptions collect = optionsFor(kSmoke, array, &err);
   collect.collect = true;
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    StudyRunOptions one = optionsFor(kSmoke, array, &err);
+    one.only_case = all[k];
+    ASSERT_EQ(runStudy(one), StudyExit::kOk) << all[k] << ": " << err.str();
+    EXPECT_FALSE(fs::exists(array + "/summary.csv"));  // --case writes no summary
+    if (k + 2 != all.size()) continue;
+    // One case still missing: --collect writes the plots of the others, names the missing one
+    // and leaves its result cells empty.
+    std::ostringstream partial;
+    StudyRunOptions early = collect;
+    early.err = &partial;
+    EXPECT_EQ(runStudy(early), StudyExit::kCasesFailed);
+    EXPECT_NE(partial.str().find(all.back() + ": missing"), std::string::npos) << partial.str();
+    EXPECT_TRUE(fs::exists(array + "/plots/force_vs_orientation.png"));
+    const Table t = readCsv(array + "/summary.csv");
+    ASSERT_EQ(t.size(), all.size() + 1);
+    EXPECT_EQ(t.back()[column(t, "status")], "missing");
+    EXPECT_EQ(t.back()[column(t, "F_c_mean_N_per_mm")], "");
+    EXPECT_EQ(t.back()[column(t, "bonds_broken")], "");
+    EXPECT_NE(t[1][column(t, "F_c_mean_N_per_mm")], "");
+    fs::remove(array + "/summary.csv");
+  }
   ASSERT_EQ(runStudy(collect), StudyExit::kOk) << err.str();
   EXPECT_EQ(withoutTimings(readCsv(array + "/summary.csv")), withoutTimings(plain));
 }
