@@ -1,6 +1,7 @@
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(chipdem ${APP_SOURCES})
-target_link_libraries(chipdem PRIVATE engine CLI11::CLI11)
+chipdem_include_folders(chipdem PRIVATE app)
+target_link_libraries(chipdem PRIVATE engine cli CLI11::CLI11)
 if(CHIPDEM_BUILD_RENDER)
   target_link_libraries(chipdem PRIVATE render studies)
   target_compile_definitions(chipdem PRIVATE CHIPDEM_HAVE_RENDER=1)

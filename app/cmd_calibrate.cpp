@@ -7,7 +7,7 @@
 
 #include "app/calibration_report.h"
 #include "app/commands.h"
-#include "app/exit_codes.h"
+#include "cli/exit_codes.h"
 #include "app/output_folder.h"
 #include "engine/calibration/calibration.h"
 #include "engine/scene/number_format.h"
@@ -51,7 +51,7 @@ void printCurves(std::ostream& o, const MaterialMeasures& m) {
       << c.particles << " discs, " << c.steps << " steps\n";
 }
 
-int calibrateCommand(const CalibrateArgs& a) {
+ExitCode calibrateCommand(const CalibrateArgs& a) {
   SceneSources src;
   if (!a.scene_file.empty()) src.scene_file = a.scene_file;
   src.overrides = a.sets;
@@ -72,7 +72,7 @@ int calibrateCommand(const CalibrateArgs& a) {
     }
   }
   if (!a.out_dir.empty()) {
-    if (int rc = prepareOutputFolder("calibrate", a.out_dir); rc != kExitOk) return rc;
+    if (ExitCode rc = prepareOutputFolder("calibrate", a.out_dir); rc != kExitOk) return rc;
   }
   const MaterialTargets targets;
   if (a.measure_only) {

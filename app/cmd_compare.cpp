@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "app/exit_codes.h"
+#include "cli/exit_codes.h"
 #include "render/render_run.h"
 #include "studies/compare_runs.h"
 
@@ -30,7 +30,7 @@ CommandAction registerCompareCommand(CLI::App& app) {
   sub->add_option("--mode", a->options.color_mode, "colour mode for both runs (default camera)");
   sub->add_flag("--no-movie", a->no_movie, "no flip-book of the worst run");
   sub->add_flag("--quiet,-q", a->quiet, "no progress lines");
-  return [a]() -> int {
+  return [a]() -> ExitCode {
     try {
       render::parseImageSize(a->size, a->options.width_px, a->options.height_px);
     } catch (const std::exception& e) {

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "app/exit_codes.h"
+#include "cli/exit_codes.h"
 #include "render/render_run.h"
 
 namespace chipdem::app {
@@ -17,7 +17,7 @@ CommandAction registerPlotCommand(CLI::App& app) {
       "plot", "plot forces against cut length and tool-contour pressure/abrasion (PNG + CSV)");
   sub->add_option("run", a->run, "run file (run.h5)")->required();
   sub->add_option("--out", a->out, "output folder")->required();
-  return [a]() -> int { return render::plotCommand(a->run, a->out, std::cout, std::cerr); };
+  return [a]() -> ExitCode { return render::plotCommand(a->run, a->out, std::cout, std::cerr); };
 }
 
 }  // namespace chipdem::app

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "app/exit_codes.h"
+#include "cli/exit_codes.h"
 #include "app/signal_flag.h"
 #include "render/render_run.h"
 
@@ -27,7 +27,7 @@ CommandAction registerRenderCommand(CLI::App& app) {
   sub->add_option("--movie", a->movie, "also write a movie: FILE.ogv (Theora) or FILE.mp4 (ffmpeg)");
   sub->add_option("--fps", a->fps, "movie frame rate")->capture_default_str();
   sub->add_flag("--list-colors", a->list, "list the colour modes and exit");
-  return [a]() -> int {
+  return [a]() -> ExitCode {
     if (a->list) {
       render::printColorModes(std::cout);
       return kExitOk;

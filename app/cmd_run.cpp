@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "app/commands.h"
-#include "app/exit_codes.h"
+#include "cli/exit_codes.h"
 #include "app/option_checks.h"
 #include "app/output_folder.h"
 #include "app/signal_flag.h"
@@ -50,7 +50,7 @@ SceneSources sourcesFrom(const RunArgs& a) {
 #ifdef CHIPDEM_HAVE_RENDER
 // `--render`: frames in DIR/frames/, a movie (mp4 when ffmpeg is installed, else ogv) and the
 // force and tool-contour plots in DIR/plots/.
-int renderAfterRun(const std::string& h5_path, const std::string& out_dir, bool quiet) {
+ExitCode renderAfterRun(const std::string& h5_path, const std::string& out_dir, bool quiet) {
   namespace fs = std::filesystem;
   render::RenderRunOptions opt;
   opt.out_dir = (fs::path(out_dir) / "frames").string();
@@ -60,12 +60,12 @@ int renderAfterRun(const std::string& h5_path, const std::string& out_dir, bool 
   opt.stop_requested = &installStopSignals();  // still the run's: Ctrl-C stops the frames too
   std::ostringstream sink;
   std::ostream& out = quiet ? static_cast<std::ostream&>(sink) : std::cout;
-  if (int rc = render::renderCommand(h5_path, opt, out, std::cerr); rc != 0) return rc;
+  if (ExitCode rc = render::renderCommand(h5_path, opt, out, std::cerr); rc != kExitOk) return rc;
   return render::plotCommand(h5_path, (fs::path(out_dir) / "plots").string(), out, std::cerr);
 }
 #endif
 
-int exitCodeFor(RunStatus s) {
+ExitCode exitCodeFor(RunStatus s) {
   switch (s) {
     case RunStatus::Completed: return kExitOk;
     case RunStatus::Interrupted: return kExitInterrupted;
@@ -101,7 +101,7 @@ void printSummary(const RunOutcome& o) {
 
 // One run per folder: a second one would truncate run.h5 and delete the checkpoint of the
 // first. The lock goes with the process (also on kill -9) and its file with the run.
-int lockOutDir(const std::string& dir, std::optional<RunFolderLock>& lock) {
+ExitCode lockOutDir(const std::string& dir, std::optional<RunFolderLock>& lock) {
   long holder = 0;
   try {
     if (auto acquired = RunFolderLock::tryAcquire(dir, &holder)) lock.emplace(std::move(*acquired));
@@ -119,7 +119,7 @@ int lockOutDir(const std::string& dir, std::optional<RunFolderLock>& lock) {
 }
 
 // A fresh run would delete the checkpoint of an interrupted one: only when asked to.
-int refuseToReplaceResumable(const std::string& dir) {
+ExitCode refuseToReplaceResumable(const std::string& dir) {
   const std::filesystem::path checkpoint = std::filesystem::path(dir) / "checkpoint.h5";
   if (!std::filesystem::exists(checkpoint)) return kExitOk;
   std::cerr << "chipdem run: '" << dir << "' holds an interrupted run with its checkpoint (" << checkpoint.string()
@@ -129,7 +129,7 @@ int refuseToReplaceResumable(const std::string& dir) {
 }
 
 // --resume DIR: the scene stored in DIR's checkpoint, which names the scene's origin.
-int sourcesForResume(const RunArgs& a, SceneSources& sources, std::string& scene_source) {
+ExitCode sourcesForResume(const RunArgs& a, SceneSources& sources, std::string& scene_source) {
   if (!a.scene_file.empty() || !a.sets.empty() || !a.preset.empty() || a.print_scene) {
     std::cerr << "chipdem run: --resume takes the scene from the checkpoint; drop SCENE, --set, "
                  "--preset and --print-scene\n";
@@ -154,7 +154,7 @@ int sourcesForResume(const RunArgs& a, SceneSources& sources, std::string& scene
 }
 
 // What is left after the run: phase times, the failure's message, the frames.
-int finishRun(const RunArgs& a, const std::string& out_dir, const RunOutcome& outcome) {
+ExitCode finishRun(const RunArgs& a, const std::string& out_dir, const RunOutcome& outcome) {
   if (!a.quiet) printSummary(outcome);
   if (a.phase_times) {
     const std::string path = (std::filesystem::path(out_dir) / "phase_times.csv").string();
@@ -174,14 +174,14 @@ int finishRun(const RunArgs& a, const std::string& out_dir, const RunOutcome& ou
     std::cerr << "chipdem run: interrupted: frames not rendered (chipdem render " << outcome.h5_path
               << " --out " << (std::filesystem::path(out_dir) / "frames").string() << ")\n";
   } else if (a.render && outcome.summary.frames > 0) {
-    if (int rc = renderAfterRun(outcome.h5_path, out_dir, a.quiet); rc != 0) return rc;
+    if (ExitCode rc = renderAfterRun(outcome.h5_path, out_dir, a.quiet); rc != kExitOk) return rc;
   }
 #endif
   return exitCodeFor(outcome.summary.status);
 }
 
 // The run itself, in its locked folder.
-int executeRun(const RunArgs& a, const SceneSpec& scene, const std::string& out_dir, const std::string& resolved,
+ExitCode executeRun(const RunArgs& a, const SceneSpec& scene, const std::string& out_dir, const std::string& resolved,
                const std::string& scene_source, std::optional<RunFolderLock>& lock) {
   const bool resume = !a.resume_dir.empty();
   stopAtOnceOnSignal(resume ? "chipdem run: interrupted before the steps; the checkpoint is unchanged: "
@@ -220,7 +220,7 @@ int executeRun(const RunArgs& a, const SceneSpec& scene, const std::string& out_
   return finishRun(a, out_dir, outcome);
 }
 
-int runCommand(const RunArgs& a) {
+ExitCode runCommand(const RunArgs& a) {
   if (a.list_models) {
     std::cout << describeLawRegistry();
     return kExitOk;
@@ -232,7 +232,7 @@ int runCommand(const RunArgs& a) {
   std::string scene_source;
   SceneSources sources = sourcesFrom(a);
   if (resume) {
-    if (int rc = sourcesForResume(a, sources, scene_source); rc != kExitOk) return rc;
+    if (ExitCode rc = sourcesForResume(a, sources, scene_source); rc != kExitOk) return rc;
   }
   SceneSpec scene;
   try {
@@ -250,11 +250,11 @@ int runCommand(const RunArgs& a) {
     std::cerr << "chipdem run: --out DIR is required (the folder for run.h5)\n";
     return kExitBadInput;
   }
-  if (int rc = prepareOutputFolder("run", out_dir); rc != kExitOk) return rc;
+  if (ExitCode rc = prepareOutputFolder("run", out_dir); rc != kExitOk) return rc;
   std::optional<RunFolderLock> lock;
-  if (int rc = lockOutDir(out_dir, lock); rc != kExitOk) return rc;
+  if (ExitCode rc = lockOutDir(out_dir, lock); rc != kExitOk) return rc;
   if (!resume && !a.overwrite) {
-    if (int rc = refuseToReplaceResumable(out_dir); rc != kExitOk) return rc;
+    if (ExitCode rc = refuseToReplaceResumable(out_dir); rc != kExitOk) return rc;
   }
   if (a.threads > 0) scene.numerics.threads = a.threads;
   return executeRun(a, scene, out_dir, resolved, scene_source, lock);

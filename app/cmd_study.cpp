@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "app/exit_codes.h"
+#include "cli/exit_codes.h"
 #include "app/option_checks.h"
 #include "app/signal_flag.h"
 #include "studies/case_launcher.h"
@@ -19,25 +19,14 @@ struct StudyArgs {
   bool list_cases = false, quiet = false;
 };
 
-int exitCodeFor(studies::StudyExit e) {
-  switch (e) {
-    case studies::StudyExit::kOk: return kExitOk;
-    case studies::StudyExit::kBadInput: return kExitBadInput;
-    case studies::StudyExit::kCasesFailed: return kExitSimulationFailed;
-    case studies::StudyExit::kIoError: return kExitIoError;
-    case studies::StudyExit::kInterrupted: return kExitInterrupted;
-  }
-  return kExitSimulationFailed;
-}
-
-int studyCommand(StudyArgs& a) {
-  if (a.list_cases) return exitCodeFor(studies::listStudyCases(a.run.study_file, std::cout, std::cerr));
+ExitCode studyCommand(StudyArgs& a) {
+  if (a.list_cases) return studies::listStudyCases(a.run.study_file, std::cout, std::cerr);
   a.run.executable = studies::currentExecutable();
   a.run.progress = !a.quiet && isatty(STDERR_FILENO);
   a.run.stop = &installStopSignals();
   a.run.out = a.quiet ? nullptr : &std::cout;
   a.run.err = &std::cerr;
-  return exitCodeFor(studies::runStudy(a.run));
+  return studies::runStudy(a.run);
 }
 
 }  // namespace

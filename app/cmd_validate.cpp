@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "app/exit_codes.h"
+#include "cli/exit_codes.h"
 #include "app/option_checks.h"
 #include "app/signal_flag.h"
 #include "studies/case_launcher.h"
@@ -21,27 +21,16 @@ struct ValidateArgs {
   bool list_cases = false, quiet = false;
 };
 
-int exitCodeFor(studies::ValidationExit e) {
-  switch (e) {
-    case studies::ValidationExit::kPass: return kExitOk;
-    case studies::ValidationExit::kCriteriaFailed: return kExitCriteriaFailed;
-    case studies::ValidationExit::kBadInput: return kExitBadInput;
-    case studies::ValidationExit::kIoError: return kExitIoError;
-    case studies::ValidationExit::kInterrupted: return kExitInterrupted;
-  }
-  return kExitIoError;
-}
-
-int validateCommand(ValidateArgs& a) {
+ExitCode validateCommand(ValidateArgs& a) {
   if (!a.preset.empty()) a.run.set.preset = a.preset;
   if (!a.reference_preset.empty()) a.run.set.reference_preset = a.reference_preset;
-  if (a.list_cases) return exitCodeFor(studies::listValidationCases(a.run.set, std::cout, std::cerr));
+  if (a.list_cases) return studies::listValidationCases(a.run.set, std::cout, std::cerr);
   a.run.executable = studies::currentExecutable();
   a.run.progress = !a.quiet && isatty(STDERR_FILENO);
   a.run.stop = &installStopSignals();
   a.run.out = a.quiet ? nullptr : &std::cout;
   a.run.err = &std::cerr;
-  return exitCodeFor(studies::runValidation(a.run));
+  return studies::runValidation(a.run);
 }
 
 }  // namespace

@@ -1,12 +1,14 @@
 #pragma once
 // Each subcommand lives in its own file and registers itself on the top-level CLI11 app.
-// The callback returns the process exit code (see exit_codes.h).
+// The callback returns the process exit code (cli/exit_codes.h).
 #include <CLI/CLI.hpp>
 #include <functional>
 
+#include "cli/exit_codes.h"
+
 namespace chipdem::app {
 
-using CommandAction = std::function<int()>;
+using CommandAction = std::function<ExitCode()>;
 
 // Registers `chipdem run`; the returned action runs when that subcommand was chosen.
 CommandAction registerRunCommand(CLI::App& app);

@@ -4,9 +4,10 @@
 #include <string>
 
 #include "app/commands.h"
-#include "app/exit_codes.h"
+#include "cli/exit_codes.h"
 
 int main(int argc, char** argv) {
+  using namespace chipdem;
   using namespace chipdem::app;
   CLI::App app{"chipdem: DEM simulation of orthogonal cutting of UD-CFRP"};
   app.set_version_flag("--version", std::string("chipdem ") + CHIPDEM_VERSION);

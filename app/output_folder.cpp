@@ -5,11 +5,11 @@
 #include <filesystem>
 #include <iostream>
 
-#include "app/exit_codes.h"
+#include "cli/exit_codes.h"
 
 namespace chipdem::app {
 
-int prepareOutputFolder(const std::string& command, const std::string& dir) {
+ExitCode prepareOutputFolder(const std::string& command, const std::string& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(dir, ec);

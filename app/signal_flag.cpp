@@ -5,7 +5,7 @@
 #include <csignal>
 #include <cstring>
 
-#include "app/exit_codes.h"
+#include "cli/exit_codes.h"
 
 namespace chipdem::app {
 namespace {

@@ -23,8 +23,8 @@
 #include <memory>
 #include <string>
 
-#include "engine/run/cutting_setup.h"
-#include "engine/run/simulation.h"
+#include "engine/cutting/cutting_setup.h"
+#include "engine/integrator/simulation.h"
 #include "engine/scene/scene_loader.h"
 
 namespace {

@@ -13,7 +13,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "engine/run/cutting_setup.h"
+#include "engine/cutting/cutting_setup.h"
 #include "engine/scene/number_format.h"
 #include "engine/scene/scene_loader.h"
 

@@ -1,12 +1,12 @@
 // What the OpenMP team's synchronisation costs on this machine: the step meets its team at a
-// fork, two barriers and a join (engine/run/simulation.cpp), so these bound how far two
+// fork, two barriers and a join (engine/integrator/simulation.cpp), so these bound how far two
 // threads can speed up a step of a small scene. BM_ForkJoin's time is one fork + join;
 // BM_Barrier1000's is a thousand barriers in one region (so its us are ns per barrier), and
 // BM_TeamBarrier1000's the same with the step's own barrier.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
-#include "engine/run/team_barrier.h"
+#include "engine/team/team_barrier.h"
 
 namespace {
 
@@ -31,7 +31,7 @@ void BM_Barrier1000(benchmark::State& state) {
   }
 }
 
-// The step's own barrier (engine/run/team_barrier.h), a thousand in one region.
+// The step's own barrier (engine/team/team_barrier.h), a thousand in one region.
 void BM_TeamBarrier1000(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   constexpr int kBarriers = 1000;

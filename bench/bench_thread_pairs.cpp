@@ -19,7 +19,7 @@
 // gave two whole cores (copies >= 1.9x the mean of the cores), near ones and far ones apart.
 // The scene is warmed up first (one thread, up to 30 % of the cut, as bench_cut); the second
 // copy starts from the first's state there. At the end, one more batch on core 1 alone and
-// one with the team, with their phases timed (engine/run/phase_times.h), side by side.
+// one with the team, with their phases timed (engine/team/phase_times.h), side by side.
 #include <omp.h>
 #include <pthread.h>
 #include <sched.h>
@@ -33,8 +33,8 @@
 #include <thread>
 #include <vector>
 
-#include "engine/run/cutting_setup.h"
-#include "engine/run/simulation.h"
+#include "engine/cutting/cutting_setup.h"
+#include "engine/integrator/simulation.h"
 #include "engine/scene/scene_loader.h"
 
 namespace {

@@ -28,8 +28,8 @@
 #include <vector>
 
 #include "engine/geometry/cell_list.h"
-#include "engine/run/simulation.h"
-#include "engine/run/world.h"
+#include "engine/integrator/simulation.h"
+#include "engine/world/world.h"
 
 namespace {
 

@@ -11,7 +11,6 @@
 #include <sstream>
 #include <thread>
 
-#include "app/exit_codes.h"
 #include "engine/io/run_reader.h"
 #include "render/background_png_writer.h"
 #include "render/movie_writer.h"
@@ -194,9 +193,8 @@ static void warnIfIncomplete(const std::string& path, const std::string& command
         << "; what follows shows the part written\n";
 }
 
-int renderCommand(const std::string& path, const RenderRunOptions& opt, std::ostream& out,
+ExitCode renderCommand(const std::string& path, const RenderRunOptions& opt, std::ostream& out,
                   std::ostream& err) {
-  using namespace chipdem::app;
   try {
     warnIfIncomplete(path, "render", err);
     RenderRunResult r = renderRunFrames(path, opt);
@@ -227,9 +225,8 @@ int renderCommand(const std::string& path, const RenderRunOptions& opt, std::ost
   }
 }
 
-int plotCommand(const std::string& path, const std::string& out_dir, std::ostream& out,
+ExitCode plotCommand(const std::string& path, const std::string& out_dir, std::ostream& out,
                 std::ostream& err) {
-  using namespace chipdem::app;
   try {
     warnIfIncomplete(path, "plot", err);
     auto files = plotRun(path, out_dir);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/exit_codes.h"
 #include "render/frame_renderer.h"
 
 namespace chipdem::render {
@@ -63,12 +64,12 @@ std::vector<std::string> plotRun(const std::string& run_h5_path, const std::stri
 // Prints the colour-mode registry (name, legend, description), one mode a line.
 void printColorModes(std::ostream& out);
 
-// The command behaviours with their exit codes (0 ok, 2 bad input, 4 could not write outputs,
-// 130 interrupted: the frames written are whole and listed, no movie),
+// The command behaviours with their exit codes (cli/exit_codes.h: ok, bad input, could not write
+// outputs, interrupted: the frames written are whole and listed, no movie),
 // messages on `err`. The app's CLI parsing calls these; tests call them in-process.
-int renderCommand(const std::string& run_h5_path, const RenderRunOptions& options,
-                  std::ostream& out, std::ostream& err);
-int plotCommand(const std::string& run_h5_path, const std::string& out_dir, std::ostream& out,
-                std::ostream& err);
+ExitCode renderCommand(const std::string& run_h5_path, const RenderRunOptions& options,
+                       std::ostream& out, std::ostream& err);
+ExitCode plotCommand(const std::string& run_h5_path, const std::string& out_dir, std::ostream& out,
+                     std::ostream& err);
 
 }  // namespace chipdem::render

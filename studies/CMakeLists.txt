@@ -1,5 +1,5 @@
 # Parametric studies: study files, cases, case processes, summary, plots, contact sheet, validation.
-# Uses the engine (scene schema and loader, run.h5 reader) and render (charts, frames).
+# Uses the engine (scene schema and loader, run.h5 reader, checkpoint header) and render (charts, frames).
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore RenderingFreeType)
 file(GLOB STUDIES_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 
@@ -13,7 +13,7 @@ add_custom_command(
   DEPENDS ${VALIDATION_SET_FILE} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake)
 
 add_library(studies STATIC ${STUDIES_SOURCES} ${EMBEDDED_VALIDATION_HEADER})
-target_include_directories(studies PUBLIC ${PROJECT_SOURCE_DIR})
+chipdem_include_folders(studies PUBLIC studies)
 target_include_directories(studies PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(studies PUBLIC engine render ${VTK_LIBRARIES})
+target_link_libraries(studies PUBLIC engine_scene engine_io render ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS studies MODULES ${VTK_LIBRARIES})

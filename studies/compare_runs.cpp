@@ -488,27 +488,27 @@ void writeCompareReportJson(const CompareReport& r, const std::string& path) {
   js << "\n  ]\n}\n";
 }
 
-int compareCommand(const std::string& ref, const std::string& neu, const CompareOptions& options,
-                   std::ostream& out, std::ostream& err) {
+ExitCode compareCommand(const std::string& ref, const std::string& neu, const CompareOptions& options,
+                        std::ostream& out, std::ostream& err) {
   if (!(options.threshold >= 0) || !(options.force_rtol >= 0)) {
     err << "compare: --threshold and --force-rtol must be >= 0\n";
-    return 2;
+    return kExitBadInput;
   }
   CompareReport report;
   try {
     report = compare(ref, neu, options);
   } catch (const CompareInputError& e) {
     err << "compare: " << e.what() << '\n';
-    return 2;
+    return kExitBadInput;
   } catch (const render::RenderInputError& e) {
     err << "compare: " << e.what() << '\n';
-    return 2;
+    return kExitBadInput;
   } catch (const io::RunFileError& e) {
     err << "compare: " << e.what() << '\n';
-    return 2;
+    return kExitBadInput;
   } catch (const std::exception& e) {
     err << "compare: cannot write outputs: " << e.what() << '\n';
-    return 4;
+    return kExitIoError;
   }
   const std::string md = (fs::path(options.out_dir) / "report.md").string();
   const std::string js = (fs::path(options.out_dir) / "report.json").string();
@@ -517,7 +517,7 @@ int compareCommand(const std::string& ref, const std::string& neu, const Compare
     writeCompareReportJson(report, js);
   } catch (const std::exception& e) {
     err << "compare: " << e.what() << '\n';
-    return 4;
+    return kExitIoError;
   }
   for (const auto& c : report.runs) {
     if (!c.problem.empty()) {
@@ -536,9 +536,9 @@ int compareCommand(const std::string& ref, const std::string& neu, const Compare
   out << (report.pass() ? "PASS" : "FAIL") << ": " << md << '\n';
   if (report.badInput()) {
     err << "compare: some cases could not be matched (see " << md << ")\n";
-    return 2;
+    return kExitBadInput;
   }
-  return report.pass() ? 0 : 1;
+  return report.pass() ? kExitOk : kExitDiffers;
 }
 
 }  // namespace chipdem::studies

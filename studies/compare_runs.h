@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/exit_codes.h"
+
 namespace chipdem::studies {
 
 // REF and NEW cannot be compared: missing input, a run against a study, different frame times or
@@ -97,8 +99,8 @@ CompareReport compare(const std::string& ref, const std::string& new_, const Com
 void writeCompareReportMarkdown(const CompareReport& report, const std::string& path);
 void writeCompareReportJson(const CompareReport& report, const std::string& path);
 
-// The command: 0 everything within tolerance, 1 something differs, 2 bad input, 4 cannot write.
-int compareCommand(const std::string& ref, const std::string& new_, const CompareOptions& options,
-                   std::ostream& out, std::ostream& err);
+// The command: ok everything within tolerance, differs, bad input, or cannot write (cli/exit_codes.h).
+ExitCode compareCommand(const std::string& ref, const std::string& new_, const CompareOptions& options,
+                        std::ostream& out, std::ostream& err);
 
 }  // namespace chipdem::studies

@@ -200,7 +200,7 @@ void reportFailures(const StudySummary& summary, Streams io) {
   }
 }
 
-StudyExit writeResults(const StudyRunOptions& o, const PreparedStudy& study, Streams io) {
+ExitCode writeResults(const StudyRunOptions& o, const PreparedStudy& study, Streams io) {
   for (const std::string& stale : staleCaseDirs(o.out_dir, study.cases))
     io.err << "chipdem " << o.command_name << ": note: " << caseDir(o.out_dir, stale) << " is not a case of this study (left alone)\n";
   const StudySummary summary = summarizeStudy(study, o.out_dir);
@@ -218,10 +218,10 @@ StudyExit writeResults(const StudyRunOptions& o, const PreparedStudy& study, Str
   io.out << "study " << study.definition.name << ": " << completed << " of " << summary.rows.size()
          << " cases completed; wrote " << (fs::path(o.out_dir) / "summary.csv").string() << ", summary.h5, plots/"
          << (accuracy ? ", accuracy.csv, accuracy.md" : "") << (o.render ? ", contact_sheet.png" : "") << "\n";
-  if (completed == summary.rows.size()) return StudyExit::kOk;
+  if (completed == summary.rows.size()) return kExitOk;
   io.err << "chipdem " << o.command_name << ": " << summary.rows.size() - completed << " case(s) did not complete:\n";
   reportFailures(summary, io);
-  return StudyExit::kCasesFailed;
+  return kExitCasesFailed;
 }
 
 std::vector<const StudyCase*> selectCases(const StudyRunOptions& o, const PreparedStudy& study) {
@@ -242,12 +242,12 @@ void prepareOutDir(const StudyRunOptions& o) {
   if (ec) throw h5::IoError("cannot create output folder '" + o.out_dir + "': " + ec.message());
 }
 
-StudyExit reportOneCase(const StudyRunOptions& o, const StudyCase& c, const RunTally& tally, Streams io) {
+ExitCode reportOneCase(const StudyRunOptions& o, const StudyCase& c, const RunTally& tally, Streams io) {
   const CaseInspection after = inspectCase(o.out_dir, c);
   io.out << c.id << ": " << caseStateName(after.state) << (tally.skipped ? " (already on disk)" : "")
          << (after.message.empty() ? "" : " (" + after.message + ")") << "\n";
-  if (tally.interrupted) return StudyExit::kInterrupted;
-  return after.state == CaseState::kCompleted ? StudyExit::kOk : StudyExit::kCasesFailed;
+  if (tally.interrupted) return kExitInterrupted;
+  return after.state == CaseState::kCompleted ? kExitOk : kExitCasesFailed;
 }
 
 void checkOptions(const StudyRunOptions& o) {
@@ -255,7 +255,7 @@ void checkOptions(const StudyRunOptions& o) {
   if (o.collect && !o.only_case.empty()) throw StudyError("--collect and --case exclude each other");
 }
 
-StudyExit runChecked(const StudyRunOptions& o, const PreparedStudy& study, Streams io) {
+ExitCode runChecked(const StudyRunOptions& o, const PreparedStudy& study, Streams io) {
   const std::vector<const StudyCase*> selected = selectCases(o, study);
   const auto found = inspectAll(o.out_dir, selected);
   prepareOutDir(o);
@@ -265,39 +265,39 @@ StudyExit runChecked(const StudyRunOptions& o, const PreparedStudy& study, Strea
   if (!o.only_case.empty()) return reportOneCase(o, *selected.front(), tally, io);
   if (tally.interrupted) {
     io.err << "chipdem " << o.command_name << ": interrupted; run the same command again to resume\n";
-    return StudyExit::kInterrupted;
+    return kExitInterrupted;
   }
   return writeResults(o, study, io);
 }
 
 // Runs `body` with the streams, turning what it throws into the exit it means.
 template <typename Body>
-StudyExit guarded(const StudyRunOptions& o, Body body) {
+ExitCode guarded(const StudyRunOptions& o, Body body) {
   Streams io{orNullStream(o.out), orNullStream(o.err)};
   const std::string prefix = "chipdem " + o.command_name + ": ";
   try {
     return body(io);
   } catch (const StudyError& error) {
     io.err << prefix << error.what() << "\n";
-    return StudyExit::kBadInput;
+    return kExitBadInput;
   } catch (const h5::IoError& error) {
     io.err << prefix << error.what() << "\n";
-    return StudyExit::kIoError;
+    return kExitIoError;
   } catch (const std::exception& error) {  // a plot or the sheet could not be written
     io.err << prefix << error.what() << "\n";
-    return StudyExit::kIoError;
+    return kExitIoError;
   }
 }
 
 }  // namespace
 
-StudyExit listStudyCases(const std::string& study_file, std::ostream& out, std::ostream& err) {
+ExitCode listStudyCases(const std::string& study_file, std::ostream& out, std::ostream& err) {
   try {
     for (const StudyCase& c : expandCases(loadStudyFile(study_file))) out << c.id << "\n";
-    return StudyExit::kOk;
+    return kExitOk;
   } catch (const StudyError& error) {
     err << "chipdem study: " << error.what() << "\n";
-    return StudyExit::kBadInput;
+    return kExitBadInput;
   }
 }
 
@@ -315,14 +315,14 @@ StudySummary summarizeStudy(const PreparedStudy& study, const std::string& out_d
   return summary;
 }
 
-StudyExit runStudy(const StudyRunOptions& options) {
+ExitCode runStudy(const StudyRunOptions& options) {
   return guarded(options, [&](Streams io) {
     checkOptions(options);
     return runChecked(options, prepareStudy(loadStudyFile(options.study_file), options.measured_file), io);
   });
 }
 
-StudyExit runPreparedStudy(const PreparedStudy& study, const StudyRunOptions& options) {
+ExitCode runPreparedStudy(const PreparedStudy& study, const StudyRunOptions& options) {
   return guarded(options, [&](Streams io) {
     checkOptions(options);
     return runChecked(options, study, io);

@@ -8,19 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "cli/exit_codes.h"
 #include "studies/measured_data.h"
 #include "studies/study_cases.h"
 #include "studies/study_summary.h"
 
 namespace chipdem::studies {
-
-enum class StudyExit {
-  kOk,           // every case completed
-  kBadInput,     // bad study file, unknown case, parameters on disk differ
-  kCasesFailed,  // a case failed, or is missing / interrupted (collect)
-  kIoError,      // outputs could not be written
-  kInterrupted,  // stopped by a signal
-};
 
 struct StudyRunOptions {
   std::string study_file;
@@ -52,10 +45,10 @@ PreparedStudy prepareStudy(StudyDefinition definition, const std::string& measur
 // The summary from the case folders on disk, with the measured points beside it.
 StudySummary summarizeStudy(const PreparedStudy& study, const std::string& out_dir);
 
-StudyExit listStudyCases(const std::string& study_file, std::ostream& out, std::ostream& err);
+ExitCode listStudyCases(const std::string& study_file, std::ostream& out, std::ostream& err);
 // Loads options.study_file (and options.measured_file) and runs it.
-StudyExit runStudy(const StudyRunOptions& options);
+ExitCode runStudy(const StudyRunOptions& options);
 // Runs a study prepared by the caller (options.study_file is not read).
-StudyExit runPreparedStudy(const PreparedStudy& study, const StudyRunOptions& options);
+ExitCode runPreparedStudy(const PreparedStudy& study, const StudyRunOptions& options);
 
 }  // namespace chipdem::studies

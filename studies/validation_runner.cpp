@@ -42,17 +42,17 @@ void printVerdict(const ValidationReport& report, const std::string& out_dir, st
   out << (report.pass() ? "PASS" : "FAIL") << ": " << (fs::path(out_dir) / "report.md").string() << ", report.json\n";
 }
 
-ValidationExit writeReport(const ValidationSet& set, const PreparedStudy& study, const ValidationRunOptions& o) {
+ExitCode writeReport(const ValidationSet& set, const PreparedStudy& study, const ValidationRunOptions& o) {
   const ValidationReport report = validationReport(set, study, o.out_dir);
   try {
     writeValidationMarkdown(report, (fs::path(o.out_dir) / "report.md").string());
     writeValidationJson(report, (fs::path(o.out_dir) / "report.json").string());
   } catch (const h5::IoError& error) {
     orNullStream(o.err) << "chipdem validate: " << error.what() << "\n";
-    return ValidationExit::kIoError;
+    return kExitIoError;
   }
   printVerdict(report, o.out_dir, orNullStream(o.out));
-  return report.pass() ? ValidationExit::kPass : ValidationExit::kCriteriaFailed;
+  return report.pass() ? kExitOk : kExitCriteriaFailed;
 }
 
 }  // namespace
@@ -70,17 +70,17 @@ ValidationReport validationReport(const ValidationSet& set, const PreparedStudy&
   return report;
 }
 
-ValidationExit listValidationCases(const ValidationSetOptions& options, std::ostream& out, std::ostream& err) {
+ExitCode listValidationCases(const ValidationSetOptions& options, std::ostream& out, std::ostream& err) {
   try {
     for (const StudyCase& c : expandCases(loadValidationSet(options).study)) out << c.id << "\n";
-    return ValidationExit::kPass;
+    return kExitOk;
   } catch (const StudyError& error) {
     err << "chipdem validate: " << error.what() << "\n";
-    return ValidationExit::kBadInput;
+    return kExitBadInput;
   }
 }
 
-ValidationExit runValidation(const ValidationRunOptions& o) {
+ExitCode runValidation(const ValidationRunOptions& o) {
   ValidationSet set;
   PreparedStudy study;
   try {
@@ -89,16 +89,11 @@ ValidationExit runValidation(const ValidationRunOptions& o) {
     study = prepareStudy(set.study, o.measured_file);
   } catch (const StudyError& error) {
     orNullStream(o.err) << "chipdem validate: " << error.what() << "\n";
-    return ValidationExit::kBadInput;
+    return kExitBadInput;
   }
-  switch (runPreparedStudy(study, studyOptions(o))) {
-    case StudyExit::kOk:
-    case StudyExit::kCasesFailed: return writeReport(set, study, o);  // a failed case fails `stable`
-    case StudyExit::kBadInput: return ValidationExit::kBadInput;
-    case StudyExit::kIoError: return ValidationExit::kIoError;
-    case StudyExit::kInterrupted: return ValidationExit::kInterrupted;
-  }
-  return ValidationExit::kIoError;
+  const ExitCode cases = runPreparedStudy(study, studyOptions(o));
+  if (cases == kExitOk || cases == kExitCasesFailed) return writeReport(set, study, o);  // a failed case fails `stable`
+  return cases;
 }
 
 }  // namespace chipdem::studies

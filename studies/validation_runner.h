@@ -12,14 +12,6 @@
 
 namespace chipdem::studies {
 
-enum class ValidationExit {
-  kPass,            // every criterion holds
-  kCriteriaFailed,  // some criterion fails (a case that did not complete fails `stable`)
-  kBadInput,        // bad set, option or measured file; parameters on disk differ
-  kIoError,         // outputs could not be written
-  kInterrupted,     // stopped by a signal: run the same command again to resume
-};
-
 struct ValidationRunOptions {
   ValidationSetOptions set;
   std::string out_dir;
@@ -33,10 +25,10 @@ struct ValidationRunOptions {
   std::ostream* err = nullptr;   // problems (null: quiet)
 };
 
-ValidationExit runValidation(const ValidationRunOptions& options);
+ExitCode runValidation(const ValidationRunOptions& options);
 
 // Prints the set's case ids, one a line.
-ValidationExit listValidationCases(const ValidationSetOptions& options, std::ostream& out, std::ostream& err);
+ExitCode listValidationCases(const ValidationSetOptions& options, std::ostream& out, std::ostream& err);
 
 // The report from the case folders on disk (every case measured, the criteria evaluated).
 ValidationReport validationReport(const ValidationSet& set, const PreparedStudy& study, const std::string& out_dir);

@@ -5,6 +5,7 @@ find_package(GTest REQUIRED)
 file(GLOB ENGINE_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/physics/*.cpp)
 add_executable(chipdem_tests ${ENGINE_TEST_SOURCES})
+chipdem_include_folders(chipdem_tests PRIVATE tests)
 target_link_libraries(chipdem_tests PRIVATE engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(chipdem_tests PRIVATE
   CHIPDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CHIPDEM_BINARY_DIR="${PROJECT_BINARY_DIR}")

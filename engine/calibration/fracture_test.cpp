@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "engine/calibration/test_specimen.h"
-#include "engine/run/simulation.h"
-#include "engine/run/time_step.h"
+#include "engine/integrator/simulation.h"
+#include "engine/integrator/time_step.h"
 
 namespace chipdem {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The rectangle of cutting lattice that the virtual material and fracture tests load: the
 // scene's discs, fibre share, densities (mass scaling included) and bonds, one disc thick.
-#include "engine/run/cutting_setup.h"
+#include "engine/cutting/cutting_setup.h"
 #include "engine/specimen/lattice_builder.h"
 
 namespace chipdem {

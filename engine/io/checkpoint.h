@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/run/simulation.h"
-#include "engine/run/world.h"
+#include "engine/integrator/simulation.h"
+#include "engine/world/world.h"
 
 namespace chipdem {
 
@@ -39,7 +39,7 @@ struct CheckpointHeader {
   double time_s = 0;
 };
 
-// The run loop's accumulators (engine/run/cutting_run.cpp).
+// The run loop's accumulators (engine/run/force_sampler.h) and what run.h5 holds of them.
 struct RunLoopState {
   double acc_F_c = 0, acc_F_t = 0;  // sums of the current sample interval, N
   long acc_steps = 0;

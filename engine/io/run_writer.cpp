@@ -7,7 +7,7 @@
 #include <limits>
 #include <utility>
 
-#include "engine/run/bond_state.h"
+#include "engine/world/bond_state.h"
 
 namespace chipdem {
 

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "engine/io/hdf5_handles.h"
-#include "engine/run/cutting_setup.h"
-#include "engine/run/run_summary.h"
+#include "engine/cutting/cutting_setup.h"
+#include "engine/cutting/run_summary.h"
 
 namespace chipdem {
 

@@ -88,7 +88,7 @@ struct BondArrays {
   StaggeredVector<double> face_set;
   // Nothing per bond is written for the rest of the step: the bond phase adds its forces,
   // torques, damping and disc-stress terms straight into the discs' sums, and the frames
-  // evaluate the bond stress again (engine/run/bond_state.h).
+  // evaluate the bond stress again (engine/world/bond_state.h).
 
   std::array<BeamSection, kBondTypeCount> sections;
   std::array<double, kBondTypeCount> damping_time_by_type{};

@@ -11,7 +11,7 @@ namespace chipdem {
 enum class ParticleKind : std::uint8_t { Fibre = 0, Matrix = 1 };
 
 // ParticleArrays::asleep of a disc that crossed the domain's outflow boundary
-// (engine/run/outflow.h): out of the model for good, resting where it crossed.
+// (engine/integrator/outflow.h): out of the model for good, resting where it crossed.
 inline constexpr std::uint8_t kLeftDomain = 2;
 
 struct ParticleArrays {
@@ -37,10 +37,10 @@ struct ParticleArrays {
   StaggeredVector<double> inv_inertia;          // 1/(kg m^2), 0 when clamped
   StaggeredVector<std::uint8_t> kind;           // ParticleKind
   StaggeredVector<std::uint8_t> clamped;        // 1: held fixed
-  StaggeredVector<std::uint8_t> asleep;         // 1: frozen far-field disc (engine/run/sleep.h);
+  StaggeredVector<std::uint8_t> asleep;         // 1: frozen far-field disc (engine/integrator/sleep.h);
                                                 // kLeftDomain: gone through the outflow boundary
   // Traction of the disc's virial stress on the fibre-parallel plane, Pa, tension positive:
-  // sigma_22 across it and tau_12 along the fibres (engine/run/disc_stress.h, hashin_failure.h).
+  // sigma_22 across it and tau_12 along the fibres (engine/world/disc_stress.h, hashin_failure.h).
   // Computed only when a bond type fails on it, else 0; the failure rule needs nothing else.
   StaggeredVector<double> fibre_plane_normal_stress, fibre_plane_shear_stress;
   // Damage bookkeeping.

@@ -6,9 +6,9 @@
 #include <optional>
 #include <string>
 
-#include "engine/run/phase_times.h"
-#include "engine/run/run_size.h"
-#include "engine/run/run_summary.h"
+#include "engine/team/phase_times.h"
+#include "engine/cutting/run_size.h"
+#include "engine/cutting/run_summary.h"
 #include "engine/scene/scene_spec.h"
 
 namespace chipdem {
@@ -42,7 +42,7 @@ struct RunOutcome {
 // Runs the cut; never throws for simulation failures (they end up in summary.status and
 // message); throws h5::IoError when outputs cannot be written and CheckpointError
 // (engine/io/checkpoint.h) when a resume finds no usable checkpoint, RunTooLarge
-// (engine/run/run_size.h) for a scene above options.size_limits.
+// (engine/cutting/run_size.h) for a scene above options.size_limits.
 RunOutcome runCut(const SceneSpec& scene, const RunOptions& options);
 
 }  // namespace chipdem

@@ -16,7 +16,7 @@
 #include "engine/model/bond_arrays.h"
 #include "engine/model/boundary_anchors.h"
 #include "engine/model/vec2.h"
-#include "engine/run/world.h"
+#include "engine/world/world.h"
 
 namespace chipdem {
 

@@ -4,7 +4,7 @@
 // to lattice neighbours; each side (bottom, ahead, behind) clamped in a band, absorbing or free.
 #include <cstdint>
 
-#include "engine/run/world.h"
+#include "engine/world/world.h"
 #include "engine/specimen/absorbing_boundary.h"
 
 namespace chipdem {

@@ -2,8 +2,8 @@
 // Shared by the bond tests: a T300 fibre bond between 7 um discs, and two discs under prescribed
 // motion (both clamped, the second with a set velocity), so the bond's strain is known exactly
 // in time and the step of each failure event is predictable.
-#include "engine/run/simulation.h"
-#include "engine/run/time_step.h"
+#include "engine/integrator/simulation.h"
+#include "engine/integrator/time_step.h"
 
 namespace chipdem {
 

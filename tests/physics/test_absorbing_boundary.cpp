@@ -10,9 +10,9 @@
 #include <map>
 #include <string>
 
-#include "engine/run/cutting_setup.h"
-#include "engine/run/simulation.h"
-#include "engine/run/time_step.h"
+#include "engine/cutting/cutting_setup.h"
+#include "engine/integrator/simulation.h"
+#include "engine/integrator/time_step.h"
 #include "engine/scene/scene_loader.h"
 #include "engine/specimen/lattice_builder.h"
 

@@ -6,8 +6,8 @@
 
 #include "engine/laws/beam_bond.h"
 #include "engine/laws/bond_softening.h"
-#include "engine/run/simulation.h"
-#include "engine/run/time_step.h"
+#include "engine/integrator/simulation.h"
+#include "engine/integrator/time_step.h"
 #include "tests/physics/fibre_bond_fixtures.h"
 
 namespace chipdem {

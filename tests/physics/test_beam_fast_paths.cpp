@@ -9,7 +9,7 @@
 
 #include "engine/laws/beam_block.h"
 #include "engine/laws/beam_bond.h"
-#include "engine/run/disc_stress.h"
+#include "engine/world/disc_stress.h"
 #include "tests/physics/fibre_bond_fixtures.h"
 
 namespace chipdem {

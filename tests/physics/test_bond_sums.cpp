@@ -11,8 +11,8 @@
 #include <cmath>
 #include <random>
 
-#include "engine/run/simulation.h"
-#include "engine/run/time_step.h"
+#include "engine/integrator/simulation.h"
+#include "engine/integrator/time_step.h"
 #include "tests/physics/fibre_bond_fixtures.h"
 
 namespace chipdem {

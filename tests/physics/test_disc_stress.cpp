@@ -13,8 +13,8 @@
 #include <cmath>
 
 #include "engine/laws/hashin_failure.h"
-#include "engine/run/disc_stress.h"
-#include "engine/run/simulation.h"
+#include "engine/world/disc_stress.h"
+#include "engine/integrator/simulation.h"
 #include "engine/specimen/lattice_builder.h"
 
 namespace chipdem {

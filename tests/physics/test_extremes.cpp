@@ -2,9 +2,9 @@
 // Each case ends in the outcome the table below states:
 // - sound: completed; finite forces; energy balance error under numerics.max_energy_balance_error;
 //   no two discs not joined by an intact bond overlapping by more than
-//   numerics.max_overlap_fraction; no disc escaping the domain (engine/run/domain.h): every
+//   numerics.max_overlap_fraction; no disc escaping the domain (engine/integrator/domain.h): every
 //   disc of the last frame is inside it, except those that left through its outflow boundary
-//   (engine/run/outflow.h), which the run counts and books, each slower at its crossing than
+//   (engine/integrator/outflow.h), which the run counts and books, each slower at its crossing than
 //   the ejection-speed bound (twice the recoil speed of a bond broken at its strength, plus
 //   twice the cutting speed; tests/physics/test_fibre_recoil.cpp checks the recoil speed);
 //   whether a case ejects is chaotic, so the count may be zero;
@@ -23,8 +23,8 @@
 
 #include "engine/io/run_reader.h"
 #include "engine/run/cutting_run.h"
-#include "engine/run/cutting_setup.h"
-#include "engine/run/domain.h"
+#include "engine/cutting/cutting_setup.h"
+#include "engine/integrator/domain.h"
 #include "engine/scene/scene_error.h"
 #include "engine/scene/scene_loader.h"
 

@@ -1,14 +1,14 @@
 // A fibre released from tension (issue 5, "Stable region"): the unloading wave runs into the
 // chain at c = sqrt(E A L0 / m) and leaves the released part moving at sigma / sqrt(rho E)
 // (rho = m / (A L0)), the recoil speed that bounds how fast brittle failure can eject a disc
-// (engine/run/domain.h). 1-D wave solution of a bar under uniform stress whose end is freed.
+// (engine/integrator/domain.h). 1-D wave solution of a bar under uniform stress whose end is freed.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "engine/run/domain.h"
-#include "engine/run/simulation.h"
-#include "engine/run/time_step.h"
+#include "engine/integrator/domain.h"
+#include "engine/integrator/simulation.h"
+#include "engine/integrator/time_step.h"
 #include "tests/physics/fibre_bond_fixtures.h"
 
 namespace chipdem {

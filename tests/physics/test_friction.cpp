@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "engine/run/simulation.h"
+#include "engine/integrator/simulation.h"
 
 namespace chipdem {
 namespace {

@@ -1,11 +1,11 @@
 // A granular packing (no bonds): the contact phase adds each contact straight into its discs'
 // sums where the thread owns the disc and defers the rest to the gather
-// (engine/run/contact_phase.cpp). The result must not depend on the team: positions,
+// (engine/integrator/contact_phase.cpp). The result must not depend on the team: positions,
 // velocities and every disc's dissipation accounts bit for bit on 1, 2 and 3 threads. And the
 // accounts must close: what the contacts dissipate is what the discs lose. Simulation::advance
 // (one team for many steps) must give the step-by-step result, stop where after_step says,
 // and pass on a step's failure. A tool pushed into the packing's side touches discs of every
-// row, so its candidates fall to every thread (engine/run/tool_phase.cpp): the discs and the
+// row, so its candidates fall to every thread (engine/integrator/tool_phase.cpp): the discs and the
 // tool's force, contour and work must still be those of one thread.
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -16,9 +16,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "engine/run/diagnostics.h"
-#include "engine/run/parallel.h"
-#include "engine/run/simulation.h"
+#include "engine/integrator/diagnostics.h"
+#include "engine/team/parallel.h"
+#include "engine/integrator/simulation.h"
 #include "tests/physics/granular_packing.h"
 
 namespace chipdem {
@@ -87,7 +87,7 @@ World packingWithRestingTop(int rows) {
 }
 
 // With part of the packing asleep, a team's contact-list rebuild splits all discs, not the
-// awake ones, between its threads (engine/run/pair_rebuild.cpp): the list, and so every disc,
+// awake ones, between its threads (engine/integrator/pair_rebuild.cpp): the list, and so every disc,
 // must be one thread's. A small skin rebuilds the list every few steps.
 TEST(GranularThreads, TeamRebuildsWithSleepingDiscsGiveTheOneThreadResult) {
   World a = packingWithRestingTop(60), b = a;

@@ -9,9 +9,9 @@
 #include <cmath>
 
 #include "engine/laws/contact_laws.h"
-#include "engine/run/cutting_setup.h"
-#include "engine/run/simulation.h"
-#include "engine/run/time_step.h"
+#include "engine/cutting/cutting_setup.h"
+#include "engine/integrator/simulation.h"
+#include "engine/integrator/time_step.h"
 #include "engine/scene/scene_loader.h"
 
 namespace chipdem {

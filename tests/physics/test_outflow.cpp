@@ -1,4 +1,4 @@
-// The outflow boundary (engine/run/outflow.h): a disc that crosses it leaves the model, and what
+// The outflow boundary (engine/integrator/outflow.h): a disc that crosses it leaves the model, and what
 // it carries out is booked so that the energy balance and the momentum account still close.
 // Checked against the closed forms: 1/2 m v^2 and m v for a free disc, plus 1/2 (E A / L0) delta^2
 // for a stretched bond it is cut from, and the normal-spring energy of a contact it leaves.
@@ -7,8 +7,8 @@
 #include <cmath>
 #include <string>
 
-#include "engine/run/diagnostics.h"
-#include "engine/run/simulation.h"
+#include "engine/integrator/diagnostics.h"
+#include "engine/integrator/simulation.h"
 #include "engine/laws/contact_laws.h"
 #include "tests/physics/fibre_bond_fixtures.h"
 

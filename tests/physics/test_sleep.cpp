@@ -1,4 +1,4 @@
-// Sleeping far-field particles (engine/run/sleep.h): a resting lattice falls asleep and stays
+// Sleeping far-field particles (engine/integrator/sleep.h): a resting lattice falls asleep and stays
 // exactly at rest; an impact wave wakes the discs ahead of it before it arrives and moves them
 // as the run without sleep does; the energy balance still closes; a cut keeps its forces; a
 // resumed run with sleeping discs is bit-identical.
@@ -11,10 +11,10 @@
 
 #include "engine/io/run_reader.h"
 #include "engine/run/cutting_run.h"
-#include "engine/run/cutting_setup.h"
-#include "engine/run/parallel.h"
-#include "engine/run/simulation.h"
-#include "engine/run/time_step.h"
+#include "engine/cutting/cutting_setup.h"
+#include "engine/team/parallel.h"
+#include "engine/integrator/simulation.h"
+#include "engine/integrator/time_step.h"
 #include "engine/scene/scene_loader.h"
 #include "engine/scene/scene_printer.h"
 #include "engine/specimen/lattice_builder.h"
@@ -101,7 +101,7 @@ TEST(Sleep, FewerThreadsThanTheLastStepGiveTheSameResult) {
 }
 
 // The team's split of the bonds, discs and pairs follows the threads' measured times
-// (engine/run/force_balancer.h), so on three threads of a two-core machine it moves from step
+// (engine/team/force_balancer.h), so on three threads of a two-core machine it moves from step
 // to step; any split must give one thread's sums.
 TEST(Sleep, ThreeThreadsWithAMovingSplitGiveTheOneThreadResult) {
   Bar a = makeBar(false, 0.12e-3), b = makeBar(false, 0.12e-3);
@@ -188,7 +188,7 @@ TEST(Sleep, CutKeepsItsForcesAndSavesParticleSteps) {
   ASSERT_EQ(off.summary.status, RunStatus::Completed) << off.summary.message;
   ASSERT_EQ(on.summary.status, RunStatus::Completed) << on.summary.message;
   // Without sleep every disc is integrated at every step until it leaves through the outflow
-  // boundary (engine/run/outflow.h).
+  // boundary (engine/integrator/outflow.h).
   EXPECT_LE(off.summary.active_particle_steps, off.summary.particles * off.summary.steps);
   EXPECT_GE(off.summary.active_particle_steps,
             (off.summary.particles - off.summary.discs_outflow) * off.summary.steps);

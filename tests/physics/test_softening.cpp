@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "engine/laws/bond_softening.h"
-#include "engine/run/bond_state.h"
-#include "engine/run/simulation.h"
+#include "engine/world/bond_state.h"
+#include "engine/integrator/simulation.h"
 #include "tests/physics/fibre_bond_fixtures.h"
 
 namespace chipdem {

@@ -4,6 +4,7 @@
 # (then look at the PNGs and commit them).
 file(GLOB RENDER_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(chipdem_render_tests ${RENDER_TEST_SOURCES})
+chipdem_include_folders(chipdem_render_tests PRIVATE tests)
 target_link_libraries(chipdem_render_tests PRIVATE render engine GTest::gtest GTest::gtest_main)
 target_compile_definitions(chipdem_render_tests PRIVATE
   CHIPDEM_BASELINE_DIR="${PROJECT_SOURCE_DIR}/tests/baselines"

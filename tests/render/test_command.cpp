@@ -11,7 +11,7 @@
 #include <sstream>
 #include <streambuf>
 
-#include "app/exit_codes.h"
+#include "cli/exit_codes.h"
 #include "render/movie_writer.h"
 #include "render/render_run.h"
 #include "render_test_support.h"
@@ -63,7 +63,7 @@ TEST(RenderCommand, RendersSelectedFramesAndOgvMovie) {
   o.movie_path = d + "/movie.ogv";
   fs::create_directories(d);
   Result r = run(runFile(), o);
-  ASSERT_EQ(r.code, app::kExitOk) << r.err;
+  ASSERT_EQ(r.code, kExitOk) << r.err;
   EXPECT_TRUE(fs::exists(d + "/frame_000000.png"));
   EXPECT_FALSE(fs::exists(d + "/frame_000001.png"));
   EXPECT_TRUE(fs::exists(d + "/frame_000002.png"));
@@ -102,7 +102,7 @@ TEST(RenderCommand, AStopRequestEndsWithWholeListedFramesAndNoMovie) {
   o.log = &log;
   o.stop_requested = &stop;
   Result r = run(file, o);
-  EXPECT_EQ(r.code, app::kExitInterrupted) << r.err;
+  EXPECT_EQ(r.code, kExitInterrupted) << r.err;
   EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("of 12 frame(s)"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d + "/movie.ogv"));
@@ -128,10 +128,10 @@ TEST(RenderCommand, Mp4NeedsFfmpegOrWorks) {
   o.movie_path = d + "/movie.mp4";
   Result r = run(runFile(), o);
   if (ffmpegAvailable()) {
-    EXPECT_EQ(r.code, app::kExitOk) << r.err;
+    EXPECT_EQ(r.code, kExitOk) << r.err;
     EXPECT_TRUE(fs::exists(d + "/movie.mp4"));
   } else {
-    EXPECT_EQ(r.code, app::kExitBadInput);
+    EXPECT_EQ(r.code, kExitBadInput);
     EXPECT_NE(r.err.find("ffmpeg"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(d + "/movie.mp4"));
     EXPECT_FALSE(fs::exists(d + "/frame_000000.png")) << "checks must come before rendering";
@@ -140,7 +140,7 @@ TEST(RenderCommand, Mp4NeedsFfmpegOrWorks) {
 
 TEST(RenderCommand, MissingFile) {
   Result r = run(outputDir() + "/nope.h5", smallOptions(freshDir("cmd_missing")));
-  EXPECT_EQ(r.code, app::kExitBadInput);
+  EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_NE(r.err.find("nope.h5"), std::string::npos) << r.err;
 }
 
@@ -149,7 +149,7 @@ TEST(RenderCommand, ForeignFile) {
   hid_t f = H5Fcreate(p.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   H5Fclose(f);
   Result r = run(p, smallOptions(freshDir("cmd_foreign")));
-  EXPECT_EQ(r.code, app::kExitBadInput);
+  EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_NE(r.err.find("not a chipdem run file"), std::string::npos) << r.err;
 }
 
@@ -161,7 +161,7 @@ TEST(RenderCommand, RunWithNoFrames) {
   o.movie_path = outputDir() + "/cmd_noframes.ogv";
   fs::remove(o.movie_path);
   Result r = run(p, o);
-  EXPECT_EQ(r.code, app::kExitBadInput);
+  EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_NE(r.err.find("no frames"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(o.movie_path));
 }
@@ -170,7 +170,7 @@ TEST(RenderCommand, UnknownColorModeListsValidOnes) {
   auto o = smallOptions(freshDir("cmd_color"));
   o.render.color_mode = "rainbow";
   Result r = run(runFile(), o);
-  EXPECT_EQ(r.code, app::kExitBadInput);
+  EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_NE(r.err.find("rainbow"), std::string::npos);
   EXPECT_NE(r.err.find("camera, material, damage, velocity, stress"), std::string::npos) << r.err;
 }
@@ -182,7 +182,7 @@ TEST(RenderCommand, UnwritableOutputFolder) {
     std::ofstream(blocker) << "x";
     auto o = smallOptions(blocker + "/sub");
     Result r = run(runFile(), o);
-    EXPECT_EQ(r.code, app::kExitIoError);  // as in every command
+    EXPECT_EQ(r.code, kExitIoError);  // as in every command
     EXPECT_NE(r.err.find("output folder"), std::string::npos) << r.err;
     return;
   }
@@ -191,7 +191,7 @@ TEST(RenderCommand, UnwritableOutputFolder) {
   ::chmod(d.c_str(), 0555);
   Result r = run(runFile(), smallOptions(d));
   ::chmod(d.c_str(), 0755);
-  EXPECT_EQ(r.code, app::kExitIoError);  // as in every command
+  EXPECT_EQ(r.code, kExitIoError);  // as in every command
   EXPECT_NE(r.err.find("not writable"), std::string::npos) << r.err;
 }
 
@@ -206,7 +206,7 @@ TEST(RenderCommand, ZeroSize) {
   o.render.width_px = 0;
   o.render.height_px = 0;
   Result r = run(runFile(), o);
-  EXPECT_EQ(r.code, app::kExitBadInput);
+  EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_NE(r.err.find("0x0"), std::string::npos) << r.err;
 }
 
@@ -221,7 +221,7 @@ TEST(RenderCommand, BadFrameRanges) {
   auto o = smallOptions(freshDir("cmd_range"));
   o.frames = "7:9";
   Result r = run(runFile(), o);
-  EXPECT_EQ(r.code, app::kExitBadInput);
+  EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_NE(r.err.find("3 frames"), std::string::npos) << r.err;
 }
 
@@ -230,16 +230,16 @@ TEST(RenderCommand, BadMovieTargetFailsBeforeRendering) {
   auto o = smallOptions(d);
   o.movie_path = d + "/movie.avi";
   Result r = run(runFile(), o);
-  EXPECT_EQ(r.code, app::kExitBadInput);
+  EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_NE(r.err.find(".ogv"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d + "/frame_000000.png"));
   o.movie_path = outputDir() + "/no_such_folder/movie.ogv";
   r = run(runFile(), o);
-  EXPECT_EQ(r.code, app::kExitBadInput);
+  EXPECT_EQ(r.code, kExitBadInput);
   o.movie_path = d + "/movie.ogv";
   o.fps = 0;
   r = run(runFile(), o);
-  EXPECT_EQ(r.code, app::kExitBadInput);
+  EXPECT_EQ(r.code, kExitBadInput);
 }
 
 TEST(MovieWriter, FailedEncodingLeavesNoPartialMovie) {
@@ -254,7 +254,7 @@ TEST(MovieWriter, FailedEncodingLeavesNoPartialMovie) {
 TEST(PlotCommand, WritesPngAndCsv) {
   const std::string d = freshDir("plot_ok");
   std::ostringstream out, err;
-  ASSERT_EQ(plotCommand(runFile(), d, out, err), app::kExitOk) << err.str();
+  ASSERT_EQ(plotCommand(runFile(), d, out, err), kExitOk) << err.str();
   for (const char* f : {"forces.png", "forces.csv", "tool_contour_pressure.png",
                         "tool_contour_abrasion.png", "tool_contour.csv"})
     EXPECT_TRUE(fs::exists(d + "/" + f)) << f;
@@ -269,7 +269,7 @@ TEST(PlotCommand, WritesPngAndCsv) {
 TEST(PlotCommand, BadInput) {
   std::ostringstream out, err;
   EXPECT_EQ(plotCommand(outputDir() + "/nope.h5", freshDir("plot_bad"), out, err),
-            app::kExitBadInput);
+            kExitBadInput);
   EXPECT_NE(err.str().find("nope.h5"), std::string::npos);
 }
 

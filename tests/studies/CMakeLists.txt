@@ -4,6 +4,7 @@
 #   CHIPDEM_REGENERATE_BASELINES=1 ./build/tests/studies/chipdem_study_tests --gtest_filter='StudyPlot*'
 file(GLOB STUDY_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(chipdem_study_tests ${STUDY_TEST_SOURCES})
+chipdem_include_folders(chipdem_study_tests PRIVATE tests)
 target_link_libraries(chipdem_study_tests PRIVATE studies render engine GTest::gtest GTest::gtest_main)
 add_dependencies(chipdem_study_tests chipdem)  # the case processes run the real executable
 target_compile_definitions(chipdem_study_tests PRIVATE

@@ -40,7 +40,7 @@ class Compare : public ::testing::Test {
     o.jobs = 2;
     o.executable = CHIPDEM_EXECUTABLE;
     o.err = &err;
-    ASSERT_EQ(runStudy(o), StudyExit::kOk) << err.str();
+    ASSERT_EQ(runStudy(o), kExitOk) << err.str();
   }
 
   static void TearDownTestSuite() {

@@ -93,7 +93,7 @@ TEST(SmokeStudy, RunsEndToEndWithSummaryPlotsAndContactSheet) {
   std::ostringstream err;
   StudyRunOptions o = optionsFor(kSmoke, out, &err);
   o.render = true;
-  ASSERT_EQ(runStudy(o), StudyExit::kOk) << err.str();
+  ASSERT_EQ(runStudy(o), kExitOk) << err.str();
 
   const Table t = readCsv(out + "/summary.csv");
   ASSERT_EQ(t.size(), 4u);  // header + one row per case
@@ -139,7 +139,7 @@ TEST(SmokeStudy, RunsEndToEndWithSummaryPlotsAndContactSheet) {
 
   // Running it again skips every case and keeps the results.
   const auto before = fs::last_write_time(out + "/cases/theta045/run.h5");
-  ASSERT_EQ(runStudy(o), StudyExit::kOk) << err.str();
+  ASSERT_EQ(runStudy(o), kExitOk) << err.str();
   EXPECT_EQ(fs::last_write_time(out + "/cases/theta045/run.h5"), before);
 }
 
@@ -148,7 +148,7 @@ TEST(StudyResume, KilledCaseIsRerunAndCaseCollectMatchesAPlainRun) {
   std::ostringstream err;
   StudyRunOptions o = optionsFor(kSmoke, out, &err);
   o.jobs = 1;
-  StudyExit first = StudyExit::kOk;
+  ExitCode first = kExitOk;
   std::thread study([&] { first = runStudy(o); });
   const std::string pid_file = casePidPath(out, "theta045");
   for (int i = 0; i < 600 && !fs::exists(pid_file); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -158,10 +158,10 @@ TEST(StudyResume, KilledCaseIsRerunAndCaseCollectMatchesAPlainRun) {
   ASSERT_GT(pid, 0);
   kill(pid, SIGKILL);
   study.join();
-  EXPECT_EQ(first, StudyExit::kCasesFailed);
+  EXPECT_EQ(first, kExitCasesFailed);
   EXPECT_NE(err.str().find("theta045"), std::string::npos) << err.str();
 
-  ASSERT_EQ(runStudy(o), StudyExit::kOk) << err.str();
+  ASSERT_EQ(runStudy(o), kExitOk) << err.str();
   const Table plain = readCsv(out + "/summary.csv");
   ASSERT_EQ(plain.size(), 4u);
   for (std::size_t r = 1; r < plain.size(); ++r) EXPECT_EQ(plain[r][column(plain, "status")], "completed");
@@ -170,17 +170,17 @@ TEST(StudyResume, KilledCaseIsRerunAndCaseCollectMatchesAPlainRun) {
   // As a job array would: one --case per id, then --collect.
   const std::string array = freshDir("resume_array");
   std::ostringstream ids;
-  ASSERT_EQ(listStudyCases(kSmoke, ids, err), StudyExit::kOk);
+  ASSERT_EQ(listStudyCases(kSmoke, ids, err), kExitOk);
   std::istringstream lines(ids.str());
   for (std::string id; std::getline(lines, id);) {
     StudyRunOptions one = optionsFor(kSmoke, array, &err);
     one.only_case = id;
-    ASSERT_EQ(runStudy(one), StudyExit::kOk) << id << ": " << err.str();
+    ASSERT_EQ(runStudy(one), kExitOk) << id << ": " << err.str();
   }
   EXPECT_FALSE(fs::exists(array + "/summary.csv"));  // --case writes no summary
   StudyRunOptions collect = optionsFor(kSmoke, array, &err);
   collect.collect = true;
-  ASSERT_EQ(runStudy(collect), StudyExit::kOk) << err.str();
+  ASSERT_EQ(runStudy(collect), kExitOk) << err.str();
   EXPECT_EQ(withoutTimings(readCsv(array + "/summary.csv")), withoutTimings(plain));
 }
 
@@ -193,11 +193,11 @@ TEST(StudyResume, KilledCaseContinuesFromItsCheckpoint) {
   const std::string study = writeStudy(out, text);
   std::ostringstream err;
   const StudyRunOptions plain_options = optionsFor(study, out + "/plain", &err);
-  ASSERT_EQ(runStudy(plain_options), StudyExit::kOk) << err.str();
+  ASSERT_EQ(runStudy(plain_options), kExitOk) << err.str();
   const Table plain = readCsv(out + "/plain/summary.csv");
 
   const StudyRunOptions o = optionsFor(study, out + "/killed", &err);
-  StudyExit first = StudyExit::kOk;
+  ExitCode first = kExitOk;
   std::thread run([&] { first = runStudy(o); });
   const std::string id = plain[1][column(plain, "case_id")];
   const fs::path checkpoint = fs::path(caseDir(o.out_dir, id)) / "checkpoint.h5";
@@ -209,7 +209,7 @@ TEST(StudyResume, KilledCaseContinuesFromItsCheckpoint) {
   ASSERT_GT(pid, 0);
   kill(pid, SIGKILL);
   run.join();
-  ASSERT_EQ(first, StudyExit::kCasesFailed) << "the case finished before the kill: " << err.str();
+  ASSERT_EQ(first, kExitCasesFailed) << "the case finished before the kill: " << err.str();
   ASSERT_TRUE(fs::exists(checkpoint));
   // Mark run.h5: a resumed case appends to it, a case run afresh would write a new file.
   {
@@ -223,7 +223,7 @@ TEST(StudyResume, KilledCaseContinuesFromItsCheckpoint) {
     H5Sclose(space);
     H5Fclose(f);
   }
-  ASSERT_EQ(runStudy(o), StudyExit::kOk) << err.str();
+  ASSERT_EQ(runStudy(o), kExitOk) << err.str();
   {
     const hid_t f = H5Fopen(caseRunPath(o.out_dir, id).c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     ASSERT_GE(f, 0);
@@ -242,7 +242,7 @@ TEST(StudyFailures, FailingCaseIsRecordedAndChangedParametersAreRefused) {
   const std::string study = writeStudy(out, text);
   std::ostringstream err;
   const StudyRunOptions o = optionsFor(study, out + "/results", &err);
-  ASSERT_EQ(runStudy(o), StudyExit::kCasesFailed) << err.str();
+  ASSERT_EQ(runStudy(o), kExitCasesFailed) << err.str();
   const Table t = readCsv(out + "/results/summary.csv");
   ASSERT_EQ(t.size(), 3u);
   EXPECT_EQ(t[1][column(t, "case_id")], "nmebe0.1");
@@ -257,11 +257,11 @@ TEST(StudyFailures, FailingCaseIsRecordedAndChangedParametersAreRefused) {
   std::ostringstream changed;
   StudyRunOptions again = o;
   again.err = &changed;
-  EXPECT_EQ(runStudy(again), StudyExit::kBadInput);
+  EXPECT_EQ(runStudy(again), kExitBadInput);
   EXPECT_NE(changed.str().find("case nmebe0.1"), std::string::npos) << changed.str();
   EXPECT_NE(changed.str().find("cut.cut_length_mm"), std::string::npos) << changed.str();
   again.collect = true;
-  EXPECT_EQ(runStudy(again), StudyExit::kBadInput);
+  EXPECT_EQ(runStudy(again), kExitBadInput);
 }
 
 TEST(StudyCommandLine, UnknownCaseIsBadInput) {
@@ -269,7 +269,7 @@ TEST(StudyCommandLine, UnknownCaseIsBadInput) {
   std::ostringstream err;
   StudyRunOptions o = optionsFor(kSmoke, out, &err);
   o.only_case = "theta050";
-  EXPECT_EQ(runStudy(o), StudyExit::kBadInput);
+  EXPECT_EQ(runStudy(o), kExitBadInput);
   EXPECT_NE(err.str().find("theta000 theta045 theta090"), std::string::npos) << err.str();
 }
 

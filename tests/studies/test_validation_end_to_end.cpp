@@ -86,14 +86,14 @@ TEST(ValidationEndToEnd, PreviewShortCutReportsEveryCaseAndCriterionFromTheRuns)
   std::ostringstream err;
   ValidationRunOptions o = previewOptions(out + "/v", &err);
   o.measured_file = measured;
-  const ValidationExit exit = runValidation(o);
-  ASSERT_TRUE(exit == ValidationExit::kPass || exit == ValidationExit::kCriteriaFailed) << err.str();
+  const ExitCode exit = runValidation(o);
+  ASSERT_TRUE(exit == kExitOk || exit == kExitCriteriaFailed) << err.str();
 
   // The verdict the exit says is the one the runs give.
   const ValidationSet set = loadValidationSet(o.set);
   const PreparedStudy study = prepareStudy(set.study, measured);
   const ValidationReport report = validationReport(set, study, o.out_dir);
-  EXPECT_EQ(exit == ValidationExit::kPass, report.pass());
+  EXPECT_EQ(exit == kExitOk, report.pass());
   ASSERT_EQ(report.cases.size(), 6u);
   for (std::size_t i = 0; i < study.cases.size(); ++i) expectMeasuredFromTheRun(report.cases[i], study.cases[i], o.out_dir);
 

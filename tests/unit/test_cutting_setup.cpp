@@ -2,7 +2,7 @@
 // of cut, and sizes the workpiece from the cut and its margins.
 #include <gtest/gtest.h>
 
-#include "engine/run/cutting_setup.h"
+#include "engine/cutting/cutting_setup.h"
 #include "engine/scene/scene_loader.h"
 
 namespace chipdem {

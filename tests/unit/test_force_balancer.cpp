@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "engine/run/force_balancer.h"
+#include "engine/team/force_balancer.h"
 
 namespace chipdem {
 namespace {

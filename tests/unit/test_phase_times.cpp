@@ -1,4 +1,4 @@
-// The step's phase clock (engine/run/phase_times.h): each mark books the time since the
+// The step's phase clock (engine/team/phase_times.h): each mark books the time since the
 // thread's last mark to its phase; a timed run gives the bits of an untimed one; every thread
 // of a team books its drift, contacts and gathers; no thread books more than the call took;
 // the CSV is whole or not there.
@@ -13,8 +13,8 @@
 #include <string>
 #include <thread>
 
-#include "engine/run/phase_times.h"
-#include "engine/run/simulation.h"
+#include "engine/team/phase_times.h"
+#include "engine/integrator/simulation.h"
 #include "tests/physics/granular_packing.h"
 
 namespace chipdem {

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "engine/model/bond_arrays.h"
-#include "engine/run/cutting_setup.h"
+#include "engine/cutting/cutting_setup.h"
 #include "engine/scene/scene_loader.h"
 
 namespace chipdem {

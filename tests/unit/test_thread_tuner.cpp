@@ -1,9 +1,9 @@
-// The thread tuner (engine/run/thread_tuner.h) on a synthetic clock: it must settle on the team
+// The thread tuner (engine/team/thread_tuner.h) on a synthetic clock: it must settle on the team
 // size whose steps are cheaper, spend little time trying the other, and follow a change of load
 // quickly.
 #include <gtest/gtest.h>
 
-#include "engine/run/thread_tuner.h"
+#include "engine/team/thread_tuner.h"
 
 namespace chipdem {
 namespace {

@@ -1,0 +1,19 @@
+#pragma once
+// The run's summary (engine/cutting/run_summary.h) from its end state: steady-state forces,
+// broken bonds, the energy accounts, the outflow, the speed.
+#include "engine/run/force_sampler.h"
+#include "engine/run/run_context.h"
+
+namespace chipdem {
+
+// What the loop knows of the run beyond the simulation's state.
+struct RunTotals {
+  double wall_s = 0;  // all processes of the run
+  int max_threads = 1;
+  double all_threads_step_share = 0;
+};
+
+// Fills `sum` but its status (set by the loop) and, unless the run completed, its message.
+void summariseRun(const RunContext& run, const ForceSampler& forces, const RunTotals& totals, RunSummary& sum);
+
+}  // namespace chipdem
