@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "app/commands.h"
-#include "app/exit_codes.h"
+#include "cli/exit_codes.h"
 #include "app/signal_flag.h"
 #include "render/render_run.h"
 
@@ -54,7 +54,7 @@ CommandAction registerRenderCommand(CLI::App& app) {
                                                                          "m/s (default: the run's)");
   sub->add_option("--beside-first-cut-um", a->beside.first_cut_um, "cut length (um) at the first --beside frame "
                                                                    "(default: the first rendered frame's)");
-  return [a, cameraOptions]() -> int {
+  return [a, cameraOptions]() -> ExitCode {
     if (a->list) {
       render::printColorModes(std::cout);
       return kExitOk;

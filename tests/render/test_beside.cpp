@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/exit_codes.h"
+#include "cli/exit_codes.h"
 #include "render/beside.h"
 #include "render/frame_renderer.h"
 #include "render/image_compose.h"
@@ -143,24 +143,24 @@ TEST(Beside, CommandWritesThePairsAndNamesBadInput) {
     return Result{code, out.str(), err.str()};
   };
   Result r = go();
-  ASSERT_EQ(r.code, app::kExitOk) << r.err;
+  ASSERT_EQ(r.code, kExitOk) << r.err;
   ASSERT_TRUE(fs::exists(o.out_dir + "/frame_000002.png"));
   // Mismatched counts, missing scale, no such source: exit 2 before any frame, saying what to give.
   o.out_dir = outputDir() + "/beside_cmd_bad";
   fs::remove_all(o.out_dir);
   o.beside.source = cameraFolder("beside_cmd_two", 2);
   r = go();
-  EXPECT_EQ(r.code, app::kExitBadInput);
+  EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_NE(r.err.find("2 camera frame(s) for 3 simulated frame(s)"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(o.out_dir + "/frame_000000.png"));
   o.beside.um_per_px = 0;
   r = go();
-  EXPECT_EQ(r.code, app::kExitBadInput);
+  EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_NE(r.err.find("--beside-scale"), std::string::npos) << r.err;
   o.beside.um_per_px = 1;
   o.beside.source = "/no/such/movie.mp4";
   r = go();
-  EXPECT_EQ(r.code, app::kExitBadInput);
+  EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_NE(r.err.find("no such file or folder"), std::string::npos) << r.err;
 }
 
