@@ -200,8 +200,7 @@ RenderRunResult renderRunFrames(const std::string& path, const RenderRunOptions&
   RenderRunResult result;
   const auto written = [&](const std::string& file) {
     if (file.empty()) return;
-    result.frame_files.push_back(file);
-    if (opt.log) *opt.log << "  " << file << '\n';
+    result.frame_files.push_back(file);  // one summary line names the folder, not each file
   };
   const auto t0 = std::chrono::steady_clock::now();
   // Frames are encoded while the next are drawn: on 2 cores 22-24 frames/s against 11-12 with
