@@ -19,6 +19,7 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -203,7 +204,9 @@ vtkSmartPointer<vtkImageData> LinePlot::render(int w, int h) const {
 
   for (const PlotSeries& s : series_) {
     const Rgb8 c = nextColor(s.color);
-    auto t = makeTable(s.x, s.y, x_title_, s.name);
+    std::vector<double> drawnX = s.x;
+    for (double& v : drawnX) v += s.x_offset;
+    auto t = makeTable(drawnX, s.y, x_title_, s.name);
     tables.push_back(t);
     if (s.style != PlotSeries::Style::kPoints) {
       vtkPlot* line = chart->AddPlot(vtkChart::LINE);
@@ -221,13 +224,15 @@ vtkSmartPointer<vtkImageData> LinePlot::render(int w, int h) const {
       vtkPlotPoints::SafeDownCast(pts)->SetMarkerStyle(vtkMarker(s.marker));
       if (s.marker_size > 0) vtkPlotPoints::SafeDownCast(pts)->SetMarkerSize(s.marker_size);
     }
-    if (!s.y_error.empty()) {
+    const bool anyError = std::any_of(s.y_error.begin(), s.y_error.end(), [](double e) { return std::isfinite(e); });
+    if (anyError) {
       // Error bars: one segment per point, drawn as a line plot of point pairs (no poly-line).
       std::vector<double> ex, ey;
       for (std::size_t i = 0; i < s.x.size(); ++i) {
-        ex.push_back(s.x[i]);
+        if (!std::isfinite(s.y_error[i])) continue;
+        ex.push_back(drawnX[i]);
         ey.push_back(s.y[i] - s.y_error[i]);
-        ex.push_back(s.x[i]);
+        ex.push_back(drawnX[i]);
         ey.push_back(s.y[i] + s.y_error[i]);
       }
       auto te = makeTable(ex, ey, "x", s.name + " error");

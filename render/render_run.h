@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "render/beside.h"
+#include "cli/exit_codes.h"
 #include "render/frame_renderer.h"
 
 namespace chipdem::render {
@@ -24,6 +26,9 @@ struct FrameRange {
 // --size "WxH" (e.g. 1280x720); throws RenderInputError for bad syntax or a zero/negative size.
 void parseImageSize(const std::string& text, int& width_px, int& height_px);
 
+// --range "MIN:MAX" (MIN < MAX, finite); throws RenderInputError for bad syntax or order.
+std::pair<double, double> parseScalarRange(const std::string& text);
+
 // The output folder cannot be created or written (exit 4, as for every command).
 class OutputFolderError : public std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -38,6 +43,12 @@ struct RenderRunOptions {
   std::ostream* log = nullptr;    // progress lines (null: quiet)
   // Set (SIGINT, SIGTERM): no frame is begun after it; the frames begun are finished, no movie.
   const std::atomic<bool>* stop_requested = nullptr;
+  // The user named a camera option (--exposure-us, --camera-fps, --sensor-noise, --vignetting,
+  // --noise-seed): an error with another colour mode.
+  bool camera_options_given = false;
+  // --beside: the user's camera frames beside the simulated ones (source empty: none). The
+  // frames written are then the pairs, and so is the movie.
+  BesideOptions beside;
 };
 
 struct RenderRunResult {
@@ -63,12 +74,12 @@ std::vector<std::string> plotRun(const std::string& run_h5_path, const std::stri
 // Prints the colour-mode registry (name, legend, description), one mode a line.
 void printColorModes(std::ostream& out);
 
-// The command behaviours with their exit codes (0 ok, 2 bad input, 4 could not write outputs,
-// 130 interrupted: the frames written are whole and listed, no movie),
+// The command behaviours with their exit codes (cli/exit_codes.h: ok, bad input, could not write
+// outputs, interrupted: the frames written are whole and listed, no movie),
 // messages on `err`. The app's CLI parsing calls these; tests call them in-process.
-int renderCommand(const std::string& run_h5_path, const RenderRunOptions& options,
-                  std::ostream& out, std::ostream& err);
-int plotCommand(const std::string& run_h5_path, const std::string& out_dir, std::ostream& out,
-                std::ostream& err);
+ExitCode renderCommand(const std::string& run_h5_path, const RenderRunOptions& options,
+                       std::ostream& out, std::ostream& err);
+ExitCode plotCommand(const std::string& run_h5_path, const std::string& out_dir, std::ostream& out,
+                     std::ostream& err);
 
 }  // namespace chipdem::render
