@@ -12,7 +12,7 @@ foreach(name ${CLI_TESTS})
 endforeach()
 
 # The fault campaign (scripts/kill_resume_trials.sh): run, render and study killed at 20 random
-# moments each, resumed or rerun, compared bit for bit with chipdem_run_digest (about 2 minutes).
+# moments each, resumed or rerun, compared bit for bit with chipdem_run_digest (about a minute).
 add_executable(chipdem_run_digest run_digest.cpp)
 target_link_libraries(chipdem_run_digest PRIVATE engine)
 if(CHIPDEM_BUILD_RENDER)
