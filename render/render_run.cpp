@@ -203,6 +203,7 @@ RenderRunResult renderRunFrames(const std::string& path, const RenderRunOptions&
   const auto written = [&](const std::string& file) {
     if (file.empty()) return;
     result.frame_files.push_back(file);  // one summary line names the folder, not each file
+    if (opt.frame_written) opt.frame_written(file);
   };
   const auto t0 = std::chrono::steady_clock::now();
   // Frames are encoded while the next are drawn: on 2 cores 22-24 frames/s against 11-12 with

@@ -2,6 +2,7 @@
 // Whole-run entry points used by `chipdem render`, `chipdem plot` and `chipdem run --render`.
 #include <atomic>
 #include <iosfwd>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -43,6 +44,8 @@ struct RenderRunOptions {
   std::ostream* log = nullptr;    // progress lines (null: quiet)
   // Set (SIGINT, SIGTERM): no frame is begun after it; the frames begun are finished, no movie.
   const std::atomic<bool>* stop_requested = nullptr;
+  // Called with each frame's path once it is written (null: none).
+  std::function<void(const std::string&)> frame_written;
   // The user named a camera option (--exposure-us, --camera-fps, --sensor-noise, --vignetting,
   // --noise-seed): an error with another colour mode.
   bool camera_options_given = false;

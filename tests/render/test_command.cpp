@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <streambuf>
 
 #include "cli/exit_codes.h"
 #include "render/movie_writer.h"
@@ -74,21 +73,6 @@ TEST(RenderCommand, RendersSelectedFramesAndOgvMovie) {
 }
 
 // A log that asks the render to stop once it has listed `after` files (as Ctrl-C would).
-class StopAfterLines : public std::streambuf {
- public:
-  StopAfterLines(std::atomic<bool>& stop, int after) : stop_(stop), left_(after) {}
-
- protected:
-  int overflow(int c) override {
-    if (c == '\n' && --left_ == 0) stop_.store(true);
-    return c;
-  }
-
- private:
-  std::atomic<bool>& stop_;
-  int left_;
-};
-
 TEST(RenderCommand, AStopRequestEndsWithWholeListedFramesAndNoMovie) {
   const std::string file = outputDir() + "/cmd_stop." + std::to_string(::getpid()) + ".h5";
   testing::RemoveAtExit cleanup{file};
@@ -97,9 +81,7 @@ TEST(RenderCommand, AStopRequestEndsWithWholeListedFramesAndNoMovie) {
   auto o = smallOptions(d);
   o.movie_path = d + "/movie.ogv";
   std::atomic<bool> stop{false};
-  StopAfterLines stop_after_one(stop, 1);
-  std::ostream log(&stop_after_one);
-  o.log = &log;
+  o.frame_written = [&stop](const std::string&) { stop.store(true); };  // after the first frame
   o.stop_requested = &stop;
   Result r = run(file, o);
   EXPECT_EQ(r.code, kExitInterrupted) << r.err;
