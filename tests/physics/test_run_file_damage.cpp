@@ -2,6 +2,7 @@
 // data or an object's header, a frame group deleted. The reader names the dataset or group and
 // says it is damaged; it never reads other numbers or calls a damaged object "missing".
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <hdf5.h>
 
 #include <filesystem>
@@ -20,14 +21,26 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// One short preview cut, run once; each test works on its own copy.
+// One short preview cut, run once per test process (ctest runs each test in its own, two at a
+// time: a folder per process keeps them apart) and removed at its exit; each test works on its
+// own copy.
+struct RemovedAtExit {
+  fs::path dir;
+  ~RemovedAtExit() {
+    std::error_code ignored;
+    fs::remove_all(dir, ignored);
+  }
+};
+
 const std::string& cleanRun() {
+  static RemovedAtExit folder{fs::path(CHIPDEM_BINARY_DIR) / "test_output" /
+                              ("run_file_damage." + std::to_string(::getpid()))};
   static const std::string path = [] {
     SceneSources src;
     src.preset = "preview";
     src.overrides = {"cut.cut_length_mm=0.01"};
     const SceneSpec scene = loadScene(src);
-    const fs::path dir = fs::path(CHIPDEM_BINARY_DIR) / "test_output" / "run_file_damage";
+    const fs::path dir = folder.dir;
     fs::remove_all(dir);
     fs::create_directories(dir);
     RunOptions opt;
