@@ -1,5 +1,7 @@
 #include "render/image_compose.h"
 
+#include <vtkImageDifference.h>
+
 #include <vtkStdString.h>
 #include <vtkTextProperty.h>
 #include <vtkTextRenderer.h>
@@ -84,6 +86,18 @@ void fillRect(vtkImageData* sheet, int x0, int y0, int x1, int y1, const unsigne
       for (int c = 0; c < 3; ++c)
         to[c] = static_cast<unsigned char>(std::lround(to[c] * (1 - opacity) + rgb[c] * opacity));
     }
+}
+
+double imageDifference(vtkImageData* image, vtkImageData* reference, vtkSmartPointer<vtkImageData>* diff) {
+  auto d = vtkSmartPointer<vtkImageDifference>::New();
+  d->SetInputData(image);
+  d->SetImageData(reference);
+  d->Update();
+  if (diff) {
+    *diff = vtkSmartPointer<vtkImageData>::New();
+    (*diff)->DeepCopy(d->GetOutput());
+  }
+  return d->GetThresholdedError();
 }
 
 }  // namespace chipdem::render

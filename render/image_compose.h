@@ -21,5 +21,9 @@ int drawLabel(const std::string& text, vtkImageData* sheet, int x0, int y0, int 
 int labelWidth(const std::string& text, int font_size);
 // Fills the rectangle [x0, x1) x [y0, y1) of the RGB `sheet` (clipped) with `rgb`, blended at `opacity`.
 void fillRect(vtkImageData* sheet, int x0, int y0, int x1, int y1, const unsigned char* rgb, double opacity = 1.0);
+// VTK's thresholded image difference of `image` against `reference` (vtkImageDifference: small
+// shifts and one-level changes forgiven), the error the regression tests and `compare` judge by;
+// with `diff`, the difference image too.
+double imageDifference(vtkImageData* image, vtkImageData* reference, vtkSmartPointer<vtkImageData>* diff = nullptr);
 
 }  // namespace chipdem::render

@@ -34,6 +34,7 @@ random_sleep() { sleep "$(awk -v ms="$1" -v r=$((RANDOM % 1000)) 'BEGIN { printf
 # libraries and before any of its code runs) may end by the default action (exit 143 for
 # SIGTERM); those are counted apart.
 early=0
+killed9=0  # a SIGKILL was sent (its lock file may stay, unheld: docs/reliability.md)
 stop() {  # PID SIG WHAT
   local pid=$1 sig=$2 what=$3 mask caught=1 bit
   bit=$([ "$sig" = INT ] && echo 2 || echo 15)
@@ -41,6 +42,7 @@ stop() {  # PID SIG WHAT
   [ -n "$mask" ] && caught=$(((0x$mask >> (bit - 1)) & 1))
   kill -"$sig" "$pid" 2> /dev/null
   sent[$sig]=$((sent[$sig] + 1))
+  [ "$sig" = KILL ] && killed9=1
   if [ "$sig" != KILL ]; then
     for _ in $(seq 1 40); do kill -0 "$pid" 2> /dev/null || break; sleep 0.05; done
     if kill -0 "$pid" 2> /dev/null; then problem "$what: SIG$sig not answered within 2 s"; kill -KILL "$pid"; fi
@@ -63,7 +65,7 @@ if [[ " $PARTS " == *" run "* ]]; then
   "$D" "$W/run-ref/run.h5" > "$W/run-ref.digest"
   resumed=0; rerun=0; finished=0
   for n in $(seq 1 "$N"); do
-    d=$W/run$n sig=${SIGNALS[RANDOM % 3]}
+    d=$W/run$n sig=${SIGNALS[RANDOM % 3]} killed9=0
     "$C" run "${S[@]}" --out "$d" -q 2> "$d.err" & pid=$!
     random_sleep $((T * 11 / 10))
     stop "$pid" "$sig" "run trial $n"
@@ -88,7 +90,12 @@ if [[ " $PARTS " == *" run "* ]]; then
     cmp -s "$W/run-ref.digest" "$d.digest" ||
       problem "run trial $n (SIG$sig): differs from the uninterrupted run: $(diff "$W/run-ref.digest" "$d.digest" | head -4 | tr '\n' ' ')"
     [ -e "$d/checkpoint.h5" ] && problem "run trial $n: the completed run left its checkpoint"
-    [ -e "$d/.chipdem.lock" ] && problem "run trial $n: the lock file outlived the run"
+    # Only a SIGKILL may leave the lock file (a run killed after its last write and found
+    # completed is not run again), and then no process may hold it.
+    if [ -e "$d/.chipdem.lock" ]; then
+      if [ "$killed9" = 0 ]; then problem "run trial $n: the lock file outlived the run"
+      elif ! flock -n "$d/.chipdem.lock" true; then problem "run trial $n: its lock is still held"; fi
+    fi
   done
   stats+=("run: $N kills (reference ${T} ms): $resumed resumed from a checkpoint, $rerun rerun (killed before the first checkpoint), $finished finished before the signal")
 fi

@@ -3,7 +3,6 @@
 #include "studies/json_text.h"
 
 #include <vtkImageData.h>
-#include <vtkImageDifference.h>
 #include <vtkStdString.h>
 #include <vtkTextProperty.h>
 #include <vtkTextRenderer.h>
@@ -76,18 +75,6 @@ vtkSmartPointer<vtkImageData> sideBySide(vtkImageData* ref, vtkImageData* neu, v
   drawLabel("NEW", sheet, w + kGap + 4, h + 5);
   drawLabel("difference x" + fmt(kDiffGain, 2) + "  error " + fmt(error, 4), sheet, 2 * (w + kGap) + 4, h + 5);
   return sheet;
-}
-
-double imageDifference(vtkImageData* neu, vtkImageData* ref, vtkSmartPointer<vtkImageData>* diff) {
-  auto d = vtkSmartPointer<vtkImageDifference>::New();
-  d->SetInputData(neu);
-  d->SetImageData(ref);
-  d->Update();
-  if (diff) {
-    *diff = vtkSmartPointer<vtkImageData>::New();
-    (*diff)->DeepCopy(d->GetOutput());
-  }
-  return d->GetThresholdedError();
 }
 
 struct OpenedRun {
@@ -221,7 +208,7 @@ void forEachFramePair(const OpenedRun& ref, const OpenedRun& neu, const CompareO
     auto a = ref_renderer.render(ref.reader->staticData(), fa);
     auto b = new_renderer.render(neu.reader->staticData(), fb);
     vtkSmartPointer<vtkImageData> diff;
-    const double error = imageDifference(b, a, &diff);
+    const double error = render::imageDifference(b, a, &diff);
     visit(k, fa.time_s, a.Get(), b.Get(), diff.Get(), error);
   }
 }

@@ -2,7 +2,6 @@
 
 #include <hdf5.h>
 #include <vtkImageData.h>
-#include <vtkImageDifference.h>
 #include <vtkPNGReader.h>
 
 #include <cmath>
@@ -11,6 +10,7 @@
 #include <stdexcept>
 
 #include "render/frame_renderer.h"
+#include "render/image_compose.h"
 
 namespace chipdem::render::testing {
 
@@ -33,15 +33,7 @@ bool regenerateBaselines() {
 }
 
 double imageError(vtkImageData* a, vtkImageData* b, vtkSmartPointer<vtkImageData>* diff) {
-  auto d = vtkSmartPointer<vtkImageDifference>::New();
-  d->SetInputData(a);
-  d->SetImageData(b);
-  d->Update();
-  if (diff) {
-    *diff = vtkSmartPointer<vtkImageData>::New();
-    (*diff)->DeepCopy(d->GetOutput());
-  }
-  return d->GetThresholdedError();
+  return imageDifference(a, b, diff);
 }
 
 ImageComparison compareWithBaseline(vtkImageData* image, const std::string& name) {

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <vtkImageData.h>
-#include <vtkImageDifference.h>
+#include "render/image_compose.h"
 #include <vtkPNGReader.h>
 
 #include <cmath>
@@ -46,14 +46,6 @@ StudySummary syntheticSummary() {
   return s;
 }
 
-double imageError(vtkImageData* a, vtkImageData* b) {
-  auto diff = vtkSmartPointer<vtkImageDifference>::New();
-  diff->SetInputData(a);
-  diff->SetImageData(b);
-  diff->Update();
-  return diff->GetThresholdedError();
-}
-
 TEST(StudyPlot, PlotsOnlyParametersThatVary) {
   const StudySummary s = syntheticSummary();
   EXPECT_EQ(plottableParameters(s), (std::vector<std::size_t>{0, 1}));  // depth has one value
@@ -86,7 +78,7 @@ TEST(StudyPlot, ForceVersusOrientationMatchesBaseline) {
   auto reader = vtkSmartPointer<vtkPNGReader>::New();
   reader->SetFileName(baseline.string().c_str());
   reader->Update();
-  const double error = imageError(image, reader->GetOutput());
+  const double error = render::imageDifference(image, reader->GetOutput());
   if (error > 0.5) {
     fs::create_directories(CHIPDEM_STUDY_TEST_OUT);
     const std::string rendered = std::string(CHIPDEM_STUDY_TEST_OUT) + "/study_force_vs_orientation.rendered.png";
@@ -101,8 +93,8 @@ TEST(StudyPlot, ImageDiffDetectsOneChangedPoint) {
   changed.rows[5].mean_F_c_N_per_mm += 0.1;
   const auto a = forceVersusParameter(syntheticSummary(), 0, ForceComponent::kBoth).render(480, 270);
   const auto b = forceVersusParameter(changed, 0, ForceComponent::kBoth).render(480, 270);
-  EXPECT_EQ(imageError(a, a), 0);
-  EXPECT_GT(imageError(a, b), 0.5);
+  EXPECT_EQ(render::imageDifference(a, a), 0);
+  EXPECT_GT(render::imageDifference(a, b), 0.5);
 }
 
 TEST(StudyPlot, WritesPngAndCsvPerVaryingParameter) {
