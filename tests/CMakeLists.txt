@@ -10,6 +10,11 @@ target_link_libraries(chipdem_tests PRIVATE engine GTest::gtest GTest::gtest_mai
 target_compile_definitions(chipdem_tests PRIVATE
   CHIPDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CHIPDEM_BINARY_DIR="${PROJECT_BINARY_DIR}")
 gtest_discover_tests(chipdem_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# Tests too slow for every run (label `slow`, left out by scripts/test.sh): `ctest -L slow`.
+add_test(NAME calibration.large_fracture_specimen
+         COMMAND chipdem_tests --gtest_filter=CalibratedPreset.FractureTestsLongerThanTheCohesiveZone*)
+set_tests_properties(calibration.large_fracture_specimen PROPERTIES
+                     ENVIRONMENT CHIPDEM_SLOW_TESTS=1 TIMEOUT 5400 LABELS slow)
 
 # Command-line tests drive the real executable.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)

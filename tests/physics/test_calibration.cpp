@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "engine/calibration/calibration.h"
+#include "engine/calibration/fracture_test.h"
 #include "engine/scene/scene_loader.h"
 
 namespace chipdem {
@@ -58,22 +60,38 @@ TEST(CalibratedPreset, LongitudinalCompressionGivesXC) {
   EXPECT_TRUE(c.failed);  // the fibres crush: a load drop
 }
 
-// The fracture tests on the 14 um preset (softening bonds: each resolution has its own fit),
-// with the specimen of `chipdem calibrate`.
-TEST(CalibratedPreset, FractureTestsGiveGIcAndGIIcAt14um) {
+SceneSpec previewScene() {
   SceneSources src;
   src.overrides = {"preset=preview", "material=t300-epoxy"};
-  const SceneSpec scene = loadScene(src);
+  return loadScene(src);
+}
+
+// The DCB of `chipdem calibrate` on the 14 um preset: mode I's cohesive zone is short enough
+// for its 80 x 16-disc specimen (docs/calibration.md, "Specimen size against the cohesive zone").
+TEST(CalibratedPreset, DoubleCantileverBeamGivesGIcAt14um) {
+  const SceneSpec scene = previewScene();
   ASSERT_EQ(scene.specimen.disc_diameter_um, 14);
+  const FractureCurve c = runFractureTest(scene, FractureTestKind::DoubleCantileverBeam);
+  EXPECT_TRUE(c.propagated);
+  expectOnTarget(c.G_J_per_m2, MaterialTargets{}.GIc_J_per_m2, "G_Ic J/m^2");
+}
+
+// Both fracture tests in a specimen longer than mode II's cohesive zone (240 x 40 discs, 3.4 x
+// 0.56 mm at 14 um): G_Ic and G_IIc within their targets. About 40 min on 2 cores, so it runs
+// only with CHIPDEM_SLOW_TESTS=1 (`ctest -L slow`).
+TEST(CalibratedPreset, FractureTestsLongerThanTheCohesiveZoneGiveGIcAndGIIcAt14um) {
+  if (!std::getenv("CHIPDEM_SLOW_TESTS")) GTEST_SKIP() << "slow: set CHIPDEM_SLOW_TESTS=1";
+  FractureTestOptions large;
+  large.discs_along = 240;
+  large.arm_discs = 20;
   MaterialMeasures m;
-  measureFracture(scene, FractureTestOptions{}, m);
+  measureFracture(previewScene(), large, m);
   const MaterialTargets t;
   for (const FractureCurve& c : m.fracture_curves) EXPECT_TRUE(c.propagated) << fractureTestName(c.kind);
   expectOnTarget(m.GIc_J_per_m2, t.GIc_J_per_m2, "G_Ic J/m^2");
   expectOnTarget(m.GIIc_J_per_m2, t.GIIc_J_per_m2, "G_IIc J/m^2");
 }
 
-// A small, fast specimen: the fit's convergence does not depend on the specimen's size.
 VirtualTestOptions smallSpecimen() {
   VirtualTestOptions o;
   o.discs_along = 20;
