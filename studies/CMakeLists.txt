@@ -15,5 +15,5 @@ add_custom_command(
 add_library(studies STATIC ${STUDIES_SOURCES} ${EMBEDDED_VALIDATION_HEADER})
 chipdem_include_folders(studies PUBLIC studies)
 target_include_directories(studies PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(studies PUBLIC engine_scene engine_io render ${VTK_LIBRARIES})
+target_link_libraries(studies PUBLIC engine_scene engine_io engine_probes render ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS studies MODULES ${VTK_LIBRARIES})

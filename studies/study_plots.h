@@ -1,6 +1,6 @@
 #pragma once
 // DIR/plots/: steady-state F_c and F_t (N/mm; bars: the standard error of each mean, from batch
-// means, studies/mean_uncertainty.h) against each swept numeric key that takes more than one
+// means, engine/probes/steady_state.h) against each swept numeric key that takes more than one
 // value (fibre orientation, rake angle, depth of cut, or any other), one curve per combination
 // of the other swept keys; F_c as circles and F_t as crosses, drawn a little to either side of
 // their x so neither hides the other; below them a panel of F_t/F_c. Only completed cases are

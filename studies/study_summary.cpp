@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <functional>
 
+#include "engine/probes/steady_state.h"
 #include "engine/scene/number_format.h"
-#include "studies/mean_uncertainty.h"
 #include "studies/steady_window.h"
 #include "studies/summary_columns.h"
 

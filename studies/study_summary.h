@@ -22,7 +22,7 @@ struct SummaryRow {
   // case, a run killed before its end) summary.csv leaves them empty.
   bool has_results = false;
   double mean_F_c_N_per_mm = 0, std_F_c_N_per_mm = 0, mean_F_t_N_per_mm = 0, std_F_t_N_per_mm = 0;
-  // Standard errors of the steady-state means (batch means, studies/mean_uncertainty.h).
+  // Standard errors of the steady-state means (batch means, engine/probes/steady_state.h).
   double sem_F_c_N_per_mm = 0, sem_F_t_N_per_mm = 0;
   std::int64_t bonds_broken = 0, bonds_broken_fibre = 0, bonds_broken_matrix = 0, bonds_broken_interface = 0,
                bonds_broken_tensile = 0, bonds_broken_shear = 0;

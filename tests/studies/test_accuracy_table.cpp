@@ -9,7 +9,7 @@
 
 #include "studies/accuracy_plot.h"
 #include "studies/accuracy_table.h"
-#include "studies/mean_uncertainty.h"
+#include "engine/probes/steady_state.h"
 
 namespace chipdem::studies {
 namespace {
