@@ -74,13 +74,31 @@ ExitCode exitCodeFor(RunStatus s) {
   return kExitSimulationFailed;
 }
 
-void printSummary(const RunOutcome& o) {
+// With a steady-force target: whether the cut stopped at it, or how far it got.
+std::string targetLine(const RunSummary& s, double target) {
+  if (!s.stop_reason.empty()) return "stopped: " + s.stop_reason + "\n";
+  if (!(target > 0) || s.status != RunStatus::Completed) return "";
+  std::ostringstream line;
+  line.precision(3);
+  line << "steady force not resolved to " << 100 * target << " % by the end of the cut (" << s.steady_window_to_mm
+       << " mm): ";
+  if (std::isnan(s.force_sem_share))
+    line << "too few samples for the standard error";
+  else
+    line << 100 * s.force_sem_share << " %";
+  return line.str() + "\n";
+}
+
+void printSummary(const RunOutcome& o, double target) {
   const RunSummary& s = o.summary;
   std::cout << "status: " << runStatusName(s.status) << (s.message.empty() ? "" : " (" + s.message + ")")
             << "\n"
+            << targetLine(s, target)
             << "steady-state F_c = " << s.mean_F_c_N_per_mm << " +- " << s.std_F_c_N_per_mm
             << " N/mm, F_t = " << s.mean_F_t_N_per_mm << " +- " << s.std_F_t_N_per_mm << " N/mm ("
-            << s.steady_samples << " samples)\n"
+            << s.steady_samples << " samples, " << s.steady_window_from_mm << " to " << s.steady_window_to_mm
+            << " mm of cut); standard error of the means (batch means) " << s.sem_F_c_N_per_mm << " and "
+            << s.sem_F_t_N_per_mm << " N/mm\n"
             << "bonds broken: " << s.bonds_broken << " (fibre " << s.bonds_broken_fibre
             << ", matrix " << s.bonds_broken_matrix << ", interface " << s.bonds_broken_interface
             << "); chip discs: " << s.chip_particles << "\n"
@@ -154,8 +172,8 @@ ExitCode sourcesForResume(const RunArgs& a, SceneSources& sources, std::string& 
 }
 
 // What is left after the run: phase times, the failure's message, the frames.
-ExitCode finishRun(const RunArgs& a, const std::string& out_dir, const RunOutcome& outcome) {
-  if (!a.quiet) printSummary(outcome);
+ExitCode finishRun(const RunArgs& a, const std::string& out_dir, const RunOutcome& outcome, const SceneSpec& scene) {
+  if (!a.quiet) printSummary(outcome, scene.probes.target_standard_error);
   if (a.phase_times) {
     const std::string path = (std::filesystem::path(out_dir) / "phase_times.csv").string();
     try {
@@ -217,7 +235,7 @@ ExitCode executeRun(const RunArgs& a, const SceneSpec& scene, const std::string&
     std::cerr << "chipdem run: " << e.what() << "\n";
     return kExitBadInput;
   }
-  return finishRun(a, out_dir, outcome);
+  return finishRun(a, out_dir, outcome, scene);
 }
 
 ExitCode runCommand(const RunArgs& a) {

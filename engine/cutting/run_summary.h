@@ -1,5 +1,6 @@
 #pragma once
 #include <array>
+#include <limits>
 #include <string>
 
 namespace chipdem {
@@ -14,6 +15,17 @@ struct RunSummary {
   double mean_F_c_N_per_mm = 0, std_F_c_N_per_mm = 0;
   double mean_F_t_N_per_mm = 0, std_F_t_N_per_mm = 0;
   long steady_samples = 0;
+  // The steady window the means are over: from probes.steady_state_start_fraction of the cut
+  // length to it (cut.cut_length_mm, or where the steady force was resolved), mm of cut.
+  double steady_window_from_mm = 0, steady_window_to_mm = 0;
+  // Batch-means standard errors of the steady means (engine/probes/steady_state.h), and the
+  // larger of sem / |mean| over F_c and F_t; NaN with fewer than 2 samples per batch.
+  double sem_F_c_N_per_mm = std::numeric_limits<double>::quiet_NaN();
+  double sem_F_t_N_per_mm = std::numeric_limits<double>::quiet_NaN();
+  double force_sem_share = std::numeric_limits<double>::quiet_NaN();
+  // Why a completed cut ended before cut.cut_length_mm (probes.target_standard_error); empty
+  // when it ran its whole length.
+  std::string stop_reason;
   long bonds_broken = 0, bonds_broken_fibre = 0, bonds_broken_matrix = 0,
        bonds_broken_interface = 0, bonds_broken_tensile = 0, bonds_broken_shear = 0,
        bonds_broken_compressive = 0;

@@ -549,6 +549,14 @@ std::optional<RunSummary> RunReader::readSummary() const {
   d("std_F_c_N_per_mm", s.std_F_c_N_per_mm);
   d("mean_F_t_N_per_mm", s.mean_F_t_N_per_mm);
   d("std_F_t_N_per_mm", s.std_F_t_N_per_mm);
+  if (impl_->hasAttr(id, "steady_window_from_mm") && impl_->hasAttr(id, "steady_window_to_mm")) {
+    s.steady_window_from_mm = impl_->attrDouble(id, "/summary", "steady_window_from_mm");
+    s.steady_window_to_mm = impl_->attrDouble(id, "/summary", "steady_window_to_mm");
+  }
+  d("sem_F_c_N_per_mm", s.sem_F_c_N_per_mm);
+  d("sem_F_t_N_per_mm", s.sem_F_t_N_per_mm);
+  d("force_sem_share", s.force_sem_share);
+  if (impl_->hasAttr(id, "stop_reason")) s.stop_reason = impl_->attrString(id, "/summary", "stop_reason");
   i("bonds_broken", s.bonds_broken);
   i("bonds_broken_fibre", s.bonds_broken_fibre);
   i("bonds_broken_matrix", s.bonds_broken_matrix);

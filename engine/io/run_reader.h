@@ -6,6 +6,7 @@
 // file, not HDF5, not a chipdem run, missing or malformed dataset) are thrown as RunFileError,
 // which names the file and the dataset or attribute concerned.
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -146,6 +147,13 @@ struct RunSummary {
   std::string message;
   double mean_F_c_N_per_mm = 0, std_F_c_N_per_mm = 0;
   double mean_F_t_N_per_mm = 0, std_F_t_N_per_mm = 0;
+  // The steady window of those means, mm of cut; absent in files written before it (the window
+  // is then the scene's: probes.steady_state_start_fraction of cut.cut_length_mm to it).
+  std::optional<double> steady_window_from_mm, steady_window_to_mm;
+  // Batch-means standard errors of the steady means and the larger sem / |mean|; NaN when
+  // undefined or absent.
+  double sem_F_c_N_per_mm = std::nan(""), sem_F_t_N_per_mm = std::nan(""), force_sem_share = std::nan("");
+  std::string stop_reason;  // why a completed cut ended before its length (probes.target_standard_error)
   std::int64_t bonds_broken = 0, bonds_broken_fibre = 0, bonds_broken_matrix = 0,
                bonds_broken_interface = 0, bonds_broken_tensile = 0, bonds_broken_shear = 0;
   std::int64_t particles = 0, bonds = 0, steps = 0, chip_particles = 0;

@@ -381,6 +381,12 @@ void RunWriter::writeSummary(const RunSummary& r) {
   writeAttribute(g, "mean_F_t_N_per_mm", r.mean_F_t_N_per_mm);
   writeAttribute(g, "std_F_t_N_per_mm", r.std_F_t_N_per_mm);
   writeAttribute(g, "steady_samples", r.steady_samples);
+  writeAttribute(g, "steady_window_from_mm", r.steady_window_from_mm);
+  writeAttribute(g, "steady_window_to_mm", r.steady_window_to_mm);
+  writeAttribute(g, "sem_F_c_N_per_mm", r.sem_F_c_N_per_mm);
+  writeAttribute(g, "sem_F_t_N_per_mm", r.sem_F_t_N_per_mm);
+  writeAttribute(g, "force_sem_share", r.force_sem_share);
+  writeAttribute(g, "stop_reason", r.stop_reason);
   writeAttribute(g, "bonds_broken", r.bonds_broken);
   writeAttribute(g, "bonds_broken_fibre", r.bonds_broken_fibre);
   writeAttribute(g, "bonds_broken_matrix", r.bonds_broken_matrix);

@@ -4,11 +4,13 @@
 
 namespace chipdem {
 
-Checkpointer::Checkpointer(const RunContext& run, const ForceSampler& forces, const RunClock& clock,
-                           CheckpointHeader header, std::string path, long checkpoint_steps, double wall_interval_s)
+Checkpointer::Checkpointer(const RunContext& run, const ForceSampler& forces, const SteadyForceStop& stop,
+                           const RunClock& clock, CheckpointHeader header, std::string path, long checkpoint_steps,
+                           double wall_interval_s)
     : RunObserver(Trigger{checkpoint_steps}),
       run_(run),
       forces_(forces),
+      stop_(stop),
       clock_(clock),
       header_(std::move(header)),
       path_(std::move(path)),
@@ -16,7 +18,7 @@ Checkpointer::Checkpointer(const RunContext& run, const ForceSampler& forces, co
       last_written_(clock.started()) {}
 
 bool Checkpointer::due(long steps) const {
-  if (steps >= run_.setup.total_steps) return false;
+  if (steps >= run_.setup.total_steps || stop_.resolved()) return false;
   return RunObserver::due(steps) || (wall_interval_s_ > 0 && kWallClockLook(steps) &&
                                       RunClock::secondsSince(last_written_) >= wall_interval_s_);
 }

@@ -15,6 +15,7 @@
 #include "engine/run/frame_writer.h"
 #include "engine/run/progress_reporter.h"
 #include "engine/run/run_clock.h"
+#include "engine/run/steady_force_stop.h"
 #include "engine/run/summarise_run.h"
 #include "engine/run/thread_tuning.h"
 #include "engine/team/parallel.h"
@@ -90,31 +91,37 @@ std::unique_ptr<RunWriter> resumeRun(const RunOptions& opt, const std::string& c
   }
 }
 
-// The observers after each step, in this order: the frame shows the sample just taken and the
-// checkpoint counts both.
+// The observers after each step, in this order: the stop judges the sample just taken, the
+// frame shows it and the checkpoint counts both.
 struct RunObservers {
   RunObservers(const RunContext& run, const RunClock& clock, const CheckpointHeader& header,
                const std::string& checkpoint_path, int max_threads, bool show_progress);
   ThreadTuning tuning;
   ForceSampler forces;
+  SteadyForceStop target;
   FrameWriter frames;
   Checkpointer checkpointer;
   ProgressReporter progress;
-  std::vector<RunObserver*> inOrder() { return {&tuning, &forces, &frames, &checkpointer, &progress}; }
+  std::vector<RunObserver*> inOrder() { return {&tuning, &forces, &target, &frames, &checkpointer, &progress}; }
 };
+
+long sampleSteps(const RunContext& run) {
+  return stepsPer(run.scene.output.force_sample_interval_us * 1e-6, run.setup.params.time_step);
+}
 
 RunObservers::RunObservers(const RunContext& run, const RunClock& clock, const CheckpointHeader& header,
                            const std::string& checkpoint_path, int max_threads, bool show_progress)
     : tuning(run.scene.numerics.threads == 0 && max_threads > 1, max_threads, clock),
-      forces(run, stepsPer(run.scene.output.force_sample_interval_us * 1e-6, run.setup.params.time_step)),
+      forces(run, sampleSteps(run)),
+      target(run, forces, sampleSteps(run)),
       frames(run, forces, stepsPer(run.scene.output.frame_interval_us * 1e-6, run.setup.params.time_step)),
-      checkpointer(run, forces, clock, header, checkpoint_path, checkpointSteps(run),
+      checkpointer(run, forces, target, clock, header, checkpoint_path, checkpointSteps(run),
                    run.scene.output.checkpoint_interval_wall_s),
-      progress(run, forces, show_progress) {}
+      progress(run, forces, target, show_progress) {}
 
-// Steps to the end of the cut, to a stop (checkpointed: Interrupted) or to a diagnostic
-// (Failed); a completed run takes out the discs past the outflow boundary and ends with a
-// frame and a sample.
+// Steps to the end of the cut or to the sample that resolved its steady force (Completed), to a
+// stop (checkpointed: Interrupted) or to a diagnostic (Failed); a completed run takes out the
+// discs past the outflow boundary and ends with a frame and a sample.
 void stepToEnd(Simulation& sim, const CuttingSetup& setup, const RunOptions& opt, RunObservers& o,
                RunSummary& sum) {
   const std::vector<RunObserver*> observers = o.inOrder();
@@ -124,7 +131,7 @@ void stepToEnd(Simulation& sim, const CuttingSetup& setup, const RunOptions& opt
              (opt.stop_after_steps > 0 && sim.steps() >= opt.stop_after_steps);
     };
     const auto afterStep = [&] { return observeStep(observers, sim.steps()) && !stopWanted(); };
-    while (sim.steps() < setup.total_steps) {
+    while (sim.steps() < setup.total_steps && !o.target.resolved()) {
       if (stopWanted()) {
         o.checkpointer.write();
         sum.status = RunStatus::Interrupted;
@@ -136,6 +143,7 @@ void stepToEnd(Simulation& sim, const CuttingSetup& setup, const RunOptions& opt
       sim.advance(setup.total_steps - sim.steps(), afterStep);
     }
     if (sum.status != RunStatus::Completed) return;
+    sum.stop_reason = o.target.reason();
     sim.applyOutflowBoundary();  // those crossed since the last list build
     if (!o.frames.due(sim.steps())) o.frames.act();
     if (o.forces.hasPartialSample()) o.forces.sample(true);
@@ -205,7 +213,12 @@ RunOutcome runCut(const SceneSpec& scene, const RunOptions& opt) {
   observers.progress.finish();
   if (observers.forces.hasPartialSample()) observers.forces.sample(false);
 
-  summariseRun(run, observers.forces, {clock.total(), max_threads, observers.tuning.allThreadsStepShare()}, sum);
+  RunTotals totals;
+  totals.wall_s = clock.total();
+  totals.max_threads = max_threads;
+  totals.all_threads_step_share = observers.tuning.allThreadsStepShare();
+  if (observers.target.resolved()) totals.resolved_at_mm = observers.target.last().to_mm;
+  summariseRun(run, observers.forces, totals, sum);
   observers.tuning.restoreThreads();
   out.phase_times = sim.phaseTimes();
   writeResults(run, sum, out.xdmf_path);

@@ -3,7 +3,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "engine/probes/steady_state.h"
+#include "engine/probes/force_target.h"
+#include "engine/run/steady_force_stop.h"
 
 namespace chipdem {
 namespace {
@@ -47,18 +48,27 @@ std::string outflowMessage(const RunSummary& sum, const OutflowAccount& out) {
   return s.str();
 }
 
-// Returns the samples in the steady part of the cut.
-long summariseForces(const CuttingGeometry& g, const ForceSeries& series, RunSummary& sum) {
-  const SeriesStats fc = steadyStats(series.cut_length_mm, series.F_c,
-                                     g.steady_state_from_cut * 1e3, g.cut_length * 1e3);
-  const SeriesStats ft = steadyStats(series.cut_length_mm, series.F_t,
-                                     g.steady_state_from_cut * 1e3, g.cut_length * 1e3);
-  sum.mean_F_c_N_per_mm = fc.mean;
-  sum.std_F_c_N_per_mm = fc.std_dev;
-  sum.mean_F_t_N_per_mm = ft.mean;
-  sum.std_F_t_N_per_mm = ft.std_dev;
-  sum.steady_samples = fc.samples;
-  return fc.samples;
+// Returns the samples in the steady part of the cut: [f L, L] of a cut stopped at L, as for a cut
+// asked to be L long; that of the whole cut as the geometry gives it otherwise.
+long summariseForces(const RunContext& run, const ForceSeries& series, const std::optional<double>& resolved_at_mm,
+                     RunSummary& sum) {
+  const CuttingGeometry& g = run.geometry();
+  const ForceTarget target = forceTargetOf(run.scene);
+  const double to_mm = resolved_at_mm ? *resolved_at_mm : g.cut_length * 1e3;
+  const double from_mm = resolved_at_mm ? steadyWindowFromMm(target.steady_start_fraction, to_mm)
+                                        : g.steady_state_from_cut * 1e3;
+  const ForceResolution r = forceResolution(target, series.cut_length_mm, series.F_c, series.F_t, from_mm, to_mm);
+  sum.mean_F_c_N_per_mm = r.F_c.mean;
+  sum.std_F_c_N_per_mm = r.F_c.std_dev;
+  sum.mean_F_t_N_per_mm = r.F_t.mean;
+  sum.std_F_t_N_per_mm = r.F_t.std_dev;
+  sum.steady_samples = r.F_c.samples;
+  sum.steady_window_from_mm = r.from_mm;
+  sum.steady_window_to_mm = r.to_mm;
+  sum.sem_F_c_N_per_mm = r.sem_F_c;
+  sum.sem_F_t_N_per_mm = r.sem_F_t;
+  sum.force_sem_share = r.sem_share;
+  return r.F_c.samples;
 }
 
 void summariseFracture(const Simulation& sim, double per_mm, RunSummary& sum) {
@@ -101,7 +111,7 @@ void summariseOutflow(const RunContext& run, double per_mm, RunSummary& sum) {
 void summariseRun(const RunContext& run, const ForceSampler& forces, const RunTotals& totals, RunSummary& sum) {
   const CuttingGeometry& g = run.geometry();
   const double per_mm = 1e-3 / g.thickness;
-  const long steady_samples = summariseForces(g, forces.series(), sum);
+  const long steady_samples = summariseForces(run, forces.series(), totals.resolved_at_mm, sum);
   countBroken(run.world().bonds, 2 * run.scene.cut.depth_of_cut_mm * 1e-3, sum);
   summariseFracture(run.sim, per_mm, sum);
   summariseCost(run, totals, sum);

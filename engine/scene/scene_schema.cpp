@@ -224,6 +224,9 @@ std::vector<KeyDescriptor> buildSchema() {
                         "bin length along the tool contour for pressure/shear profiles, um"));
   k.push_back(numberKey(CHIPDEM_SCENE_FIELD(probes.steady_state_start_fraction), between(incl(0), incl(0.95)),
                         "share of the cut length before steady-state statistics start, 1"));
+  k.push_back(numberKey(CHIPDEM_SCENE_FIELD(probes.target_standard_error), between(incl(0), excl(1)),
+                        "stop the cut once the batch-means standard error of the steady F_c and F_t is at most "
+                        "this share of the mean (cut.cut_length_mm the upper bound), 1; 0: off"));
   return k;
 }
 

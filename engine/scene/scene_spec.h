@@ -114,6 +114,9 @@ struct OutputSpec {
 struct ProbesSpec {
   double contour_bin_um = 2.0;
   double steady_state_start_fraction = 0.4;  // share of the cut length before steady state
+  // Stop the cut once the batch-means standard error of the steady F_c and F_t is at most this
+  // share of |mean| (engine/probes/force_target.h); 0: off, the cut runs its whole length.
+  double target_standard_error = 0;
 };
 
 struct SceneSpec {

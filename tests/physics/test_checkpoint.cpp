@@ -16,11 +16,14 @@
 #include "engine/run/cutting_run.h"
 #include "engine/scene/scene_loader.h"
 #include "engine/scene/scene_printer.h"
+#include "tests/physics/run_test_support.h"
 
 namespace chipdem {
 namespace {
 
 namespace fs = std::filesystem;
+using test::runOptionsIn;
+using test::sameBits;
 
 SceneSpec shortCut(double theta_deg = 45.0) {
   SceneSources src;
@@ -30,26 +33,9 @@ SceneSpec shortCut(double theta_deg = 45.0) {
   return loadScene(src);
 }
 
-RunOptions optionsFor(const SceneSpec& scene, const std::string& name, bool fresh = true) {
-  const fs::path dir = fs::path(CHIPDEM_BINARY_DIR) / "test_output" / name;
-  if (fresh) {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  RunOptions opt;
-  opt.out_dir = dir.string();
-  opt.resolved_scene_toml = printScene(scene);
-  return opt;
-}
-
-// Equal bit for bit (NaN included).
-bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
-}
-
 TEST(Checkpoint, InterruptedAndResumedRunIsBitIdentical) {
   const SceneSpec scene = shortCut();
-  const RunOutcome full = runCut(scene, optionsFor(scene, "ckpt_full"));
+  const RunOutcome full = runCut(scene, runOptionsIn(scene, "ckpt_full"));
   ASSERT_EQ(full.summary.status, RunStatus::Completed) << full.summary.message;
   EXPECT_FALSE(fs::exists(fs::path(full.h5_path).parent_path() / "checkpoint.h5"))
       << "a completed run leaves no checkpoint";
@@ -68,7 +54,7 @@ TEST(Checkpoint, InterruptedAndResumedRunIsBitIdentical) {
     stop1 = std::lround((f.time_s[peak] - 0.5e-6 * scene.output.force_sample_interval_us) /
                         full.summary.time_step_s);
   }
-  RunOptions opt = optionsFor(scene, "ckpt_resumed");
+  RunOptions opt = runOptionsIn(scene, "ckpt_resumed");
   opt.stop_after_steps = stop1;
   const RunOutcome first = runCut(scene, opt);
   ASSERT_EQ(first.summary.status, RunStatus::Interrupted) << first.summary.message;
@@ -133,7 +119,7 @@ TEST(Checkpoint, InterruptedAndResumedRunIsBitIdentical) {
 
 // Stops a run of `scene` after `steps` steps in `name`; returns its options.
 RunOptions interrupted(const SceneSpec& scene, const std::string& name, long steps = 100) {
-  RunOptions opt = optionsFor(scene, name);
+  RunOptions opt = runOptionsIn(scene, name);
   opt.stop_after_steps = steps;
   const RunOutcome out = runCut(scene, opt);
   EXPECT_EQ(out.summary.status, RunStatus::Interrupted) << out.summary.message;
