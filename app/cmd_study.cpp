@@ -1,4 +1,4 @@
-// `chipdem study FILE --out DIR [--jobs N] [--render] [--measured CSV] [--list-cases] [--case ID] [--collect]`
+// `chipdem study FILE --out DIR [--set KEY=VALUE]... [--jobs N] [--render] [--measured CSV] [--list-cases] [--case ID] [--collect]`
 #include <unistd.h>
 
 #include <iostream>
@@ -36,6 +36,9 @@ CommandAction registerStudyCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("study", "Run a parametric study (sweeps over scene keys), resumable");
   sub->add_option("study", a->run.study_file, "Study file (TOML, see docs/studies.md)")->required()->check(CLI::ExistingFile);
   sub->add_option("--out,-o", a->run.out_dir, "Output folder: cases/<id>/, summary.csv, summary.h5, plots/");
+  sub->add_option("--set", a->run.overrides,
+                  "KEY=VALUE for every case (e.g. probes.target_standard_error=0.1); a swept key cannot be set; "
+                  "repeatable");
   sub->add_option("--jobs,-j", a->run.jobs, "Cases run at once (0: the cores)")->check(countFromZero(1024, "the cores"));
   sub->add_flag("--render", a->run.render, "Each case's frames and movie, and a contact sheet of all cases");
   sub->add_flag("--list-cases", a->list_cases, "Print the case ids, one a line, and exit");

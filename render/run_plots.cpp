@@ -123,8 +123,14 @@ std::vector<std::string> writeRunPlots(const io::RunReader& run, const std::stri
     return p;
   };
   if (forces.size() > 0) {
-    const double cut_mm = run.staticData().geometry.cut_length_m * 1e3;
-    const double from = steadyStateStartFraction(run.staticData()) * cut_mm;
+    // The window /summary names (a cut stopped with its steady force resolved ends early);
+    // files written before it: the scene's start fraction of the whole cut.
+    double cut_mm = run.staticData().geometry.cut_length_m * 1e3;
+    double from = steadyStateStartFraction(run.staticData()) * cut_mm;
+    if (summary && summary->steady_window_from_mm && summary->steady_window_to_mm) {
+      from = *summary->steady_window_from_mm;
+      cut_mm = *summary->steady_window_to_mm;
+    }
     const bool haveStats = summary && summary->status == "completed";
     LinePlot p = titled(forcePlot(forces, haveStats ? &*summary : nullptr, from, cut_mm));
     p.writePng((dir / "forces.png").string(), w, h);

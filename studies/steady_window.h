@@ -1,8 +1,11 @@
 #pragma once
 // The steady part of a cut as the engine takes it for /summary's means: the cut length from
-// `probes.steady_state_start_fraction` of the cut to its end, ends included.
+// `probes.steady_state_start_fraction` of the cut to its end, ends included; the end is
+// cut.cut_length_mm, or where the cut stopped with its steady force resolved
+// (probes.target_standard_error).
 #include <vector>
 
+#include "engine/io/run_reader.h"
 #include "engine/scene/scene_spec.h"
 
 namespace chipdem::studies {
@@ -15,6 +18,13 @@ struct SteadyWindow {
 inline SteadyWindow steadyWindowOf(const SceneSpec& scene) {
   const double to = scene.cut.cut_length_mm;
   return SteadyWindow{scene.probes.steady_state_start_fraction * to, to};
+}
+
+// The window the run's /summary names; the scene's for a file written before it did.
+inline SteadyWindow steadyWindowOf(const SceneSpec& scene, const io::RunSummary* summary) {
+  if (summary && summary->steady_window_from_mm && summary->steady_window_to_mm)
+    return SteadyWindow{*summary->steady_window_from_mm, *summary->steady_window_to_mm};
+  return steadyWindowOf(scene);
 }
 
 // The samples of `values` whose cut length lies in the window, in order.

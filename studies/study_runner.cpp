@@ -20,6 +20,7 @@
 #include "studies/contact_sheet.h"
 #include "studies/measured_comparison.h"
 #include "studies/null_stream.h"
+#include "studies/study_command_line.h"
 #include "studies/study_plots.h"
 #include "studies/study_progress.h"
 #include "studies/study_summary.h"
@@ -320,7 +321,9 @@ StudySummary summarizeStudy(const PreparedStudy& study, const std::string& out_d
 ExitCode runStudy(const StudyRunOptions& options) {
   return guarded(options, [&](Streams io) {
     checkOptions(options);
-    return runChecked(options, prepareStudy(loadStudyFile(options.study_file), options.measured_file), io);
+    StudyDefinition definition = loadStudyFile(options.study_file);
+    applyCommandLineOverrides(definition, options.overrides);
+    return runChecked(options, prepareStudy(std::move(definition), options.measured_file), io);
   });
 }
 

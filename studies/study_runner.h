@@ -24,6 +24,7 @@ struct StudyRunOptions {
   bool collect = false;         // --collect: no runs, the summary from what is on disk
   bool retry_failed = false;    // rerun failed cases too (default: keep their recorded failure)
   std::string measured_file;    // --measured FILE.csv: measured forces beside the simulated ones
+  std::vector<std::string> overrides;  // --set KEY=VALUE: a scene key changed in every case
   std::string executable;       // the chipdem program that runs a case (`chipdem run ...`)
   bool progress = false;        // a live progress line on `err`
   std::string command_name = "study";  // names the progress line and the messages

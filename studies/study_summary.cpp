@@ -39,12 +39,14 @@ void copyRunSummary(const io::RunSummary& s, SummaryRow& row) {
   row.wall_time_s = s.wall_time_s;
   row.particle_steps_per_s = s.particle_steps_per_s;
   row.energy_balance_error = s.energy_balance_error;
+  row.stop_reason = s.stop_reason;
 }
 
 // The steady window as the engine takes it: cut length from the scene's start fraction to the end.
-void readUncertainty(const io::RunReader& run, const SceneSpec& scene, SummaryRow& row) {
+void readUncertainty(const io::RunReader& run, const SceneSpec& scene, const io::RunSummary& summary, SummaryRow& row) {
   const io::ForceSeries forces = run.readForces();
-  const SteadyWindow window = steadyWindowOf(scene);
+  const SteadyWindow window = steadyWindowOf(scene, &summary);
+  row.cut_length_done_mm = window.to_mm;
   row.sem_F_c_N_per_mm = batchMeansStandardError(forces.cut_length_mm, forces.F_c_N_per_mm, window.from_mm, window.to_mm);
   row.sem_F_t_N_per_mm = batchMeansStandardError(forces.cut_length_mm, forces.F_t_N_per_mm, window.from_mm, window.to_mm);
 }
@@ -55,7 +57,7 @@ void readRun(const std::string& path, const SceneSpec& scene, SummaryRow& row) {
   if (!summary) return;
   copyRunSummary(*summary, row);
   row.has_results = true;
-  readUncertainty(run, scene, row);
+  readUncertainty(run, scene, *summary, row);
   const ChipMeasures chip = chipMeasures(run, summary->chip_particles);
   row.chip_area_mm2 = chip.chip_area_mm2;
   row.subsurface_damage_um = chip.subsurface_damage_um;

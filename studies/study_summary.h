@@ -24,6 +24,10 @@ struct SummaryRow {
   double mean_F_c_N_per_mm = 0, std_F_c_N_per_mm = 0, mean_F_t_N_per_mm = 0, std_F_t_N_per_mm = 0;
   // Standard errors of the steady-state means (batch means, engine/probes/steady_state.h).
   double sem_F_c_N_per_mm = 0, sem_F_t_N_per_mm = 0;
+  // Where the cut ended: cut.cut_length_mm, or where its steady force was resolved (then
+  // stop_reason says so; probes.target_standard_error).
+  double cut_length_done_mm = 0;
+  std::string stop_reason;
   std::int64_t bonds_broken = 0, bonds_broken_fibre = 0, bonds_broken_matrix = 0, bonds_broken_interface = 0,
                bonds_broken_tensile = 0, bonds_broken_shear = 0;
   std::int64_t chip_particles = 0;

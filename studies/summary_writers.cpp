@@ -149,6 +149,8 @@ std::vector<SummaryColumn> summaryTable(const StudySummary& s) {
   t.push_back(realColumn(s, "F_t_std_N_per_mm", &Row::std_F_t_N_per_mm));
   t.push_back(realColumn(s, "F_c_sem_N_per_mm", &Row::sem_F_c_N_per_mm));
   t.push_back(realColumn(s, "F_t_sem_N_per_mm", &Row::sem_F_t_N_per_mm));
+  t.push_back(realColumn(s, "cut_length_done_mm", &Row::cut_length_done_mm));
+  t.push_back(textColumn(s, "stop_reason", &Row::stop_reason));
   if (s.compared_with_measured) {
     t.push_back(measuredDifferenceColumn(s, "F_c_minus_measured_N_per_mm", &Row::F_c_minus_measured_N_per_mm));
     t.push_back(measuredDifferenceColumn(s, "F_t_minus_measured_N_per_mm", &Row::F_t_minus_measured_N_per_mm));

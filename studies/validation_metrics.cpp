@@ -42,7 +42,8 @@ void markUnmeasured(CaseMetrics& m) {
 
 void measureRun(const io::RunReader& run, const SceneSpec& scene, const MeasureDefinitions& d, CaseMetrics& m) {
   const io::ForceSeries forces = run.readForces();
-  const SteadyWindow window = steadyWindowOf(scene);
+  const std::optional<io::RunSummary> summary = run.readSummary();
+  const SteadyWindow window = steadyWindowOf(scene, summary ? &*summary : nullptr);
   m.contact_share = contactShare(forces.cut_length_mm, forces.F_c_N_per_mm, window, d.contact_threshold_share);
   const LoadDrops drops = loadDrops(forces.cut_length_mm, forces.F_c_N_per_mm, window, d.segment_drop_share);
   m.chip_segments = drops.count;

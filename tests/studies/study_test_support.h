@@ -10,6 +10,7 @@
 
 #include "studies/study_cases.h"
 #include "studies/study_definition.h"
+#include "studies/study_runner.h"
 
 namespace chipdem::studies::testing_support {
 
@@ -30,6 +31,25 @@ inline std::string errorOf(const std::string& text) {
   }
   ADD_FAILURE() << "no error for:\n" << text;
   return "";
+}
+
+// A study's output folder under the tests' scratch folder, emptied.
+inline std::string freshDir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(CHIPDEM_STUDY_TEST_OUT) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+// Running `study` into `out` with the real executable, two cases at a time.
+inline StudyRunOptions studyOptions(const std::string& study, const std::string& out, std::ostream* err) {
+  StudyRunOptions o;
+  o.study_file = study;
+  o.out_dir = out;
+  o.jobs = 2;
+  o.executable = CHIPDEM_EXECUTABLE;
+  o.err = err;
+  return o;
 }
 
 inline std::string readText(const std::filesystem::path& path) {

@@ -14,31 +14,17 @@
 #include "engine/io/run_reader.h"
 #include "studies/case_store.h"
 #include "studies/study_runner.h"
+#include "tests/studies/study_test_support.h"
 
 namespace chipdem::studies {
 namespace {
 
 namespace fs = std::filesystem;
+using testing_support::freshDir;
+using testing_support::studyOptions;
 using Table = std::vector<std::vector<std::string>>;
 
 const std::string kSmoke = std::string(CHIPDEM_SOURCE_DIR) + "/share/studies/smoke.toml";
-
-std::string freshDir(const std::string& name) {
-  const fs::path dir = fs::path(CHIPDEM_STUDY_TEST_OUT) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir.string();
-}
-
-StudyRunOptions optionsFor(const std::string& study, const std::string& out, std::ostream* err) {
-  StudyRunOptions o;
-  o.study_file = study;
-  o.out_dir = out;
-  o.jobs = 2;
-  o.executable = CHIPDEM_EXECUTABLE;
-  o.err = err;
-  return o;
-}
 
 std::vector<std::string> csvFields(const std::string& line) {
   std::vector<std::string> fields(1);
@@ -91,7 +77,7 @@ std::string writeStudy(const std::string& dir, const std::string& text) {
 TEST(SmokeStudy, RunsEndToEndWithSummaryPlotsAndContactSheet) {
   const std::string out = freshDir("smoke");
   std::ostringstream err;
-  StudyRunOptions o = optionsFor(kSmoke, out, &err);
+  StudyRunOptions o = studyOptions(kSmoke, out, &err);
   o.render = true;
   ASSERT_EQ(runStudy(o), kExitOk) << err.str();
 
@@ -146,7 +132,7 @@ TEST(SmokeStudy, RunsEndToEndWithSummaryPlotsAndContactSheet) {
 TEST(StudyResume, KilledCaseIsRerunAndCaseCollectMatchesAPlainRun) {
   const std::string out = freshDir("resume");
   std::ostringstream err;
-  StudyRunOptions o = optionsFor(kSmoke, out, &err);
+  StudyRunOptions o = studyOptions(kSmoke, out, &err);
   o.jobs = 1;
   ExitCode first = kExitOk;
   std::thread study([&] { first = runStudy(o); });
@@ -174,10 +160,10 @@ TEST(StudyResume, KilledCaseIsRerunAndCaseCollectMatchesAPlainRun) {
   std::istringstream lines(ids.str());
   std::vector<std::string> all;
   for (std::string id; std::getline(lines, id);) all.push_back(id);
-  StudyRunOptions collect = optionsFor(kSmoke, array, &err);
+  StudyRunOptions collect = studyOptions(kSmoke, array, &err);
   collect.collect = true;
   for (std::size_t k = 0; k < all.size(); ++k) {
-    StudyRunOptions one = optionsFor(kSmoke, array, &err);
+    StudyRunOptions one = studyOptions(kSmoke, array, &err);
     one.only_case = all[k];
     ASSERT_EQ(runStudy(one), kExitOk) << all[k] << ": " << err.str();
     EXPECT_FALSE(fs::exists(array + "/summary.csv"));  // --case writes no summary
@@ -210,11 +196,11 @@ TEST(StudyResume, KilledCaseContinuesFromItsCheckpoint) {
       "[[axis]]\nkey = \"specimen.fibre_orientation_deg\"\nvalues = [90]\n";
   const std::string study = writeStudy(out, text);
   std::ostringstream err;
-  const StudyRunOptions plain_options = optionsFor(study, out + "/plain", &err);
+  const StudyRunOptions plain_options = studyOptions(study, out + "/plain", &err);
   ASSERT_EQ(runStudy(plain_options), kExitOk) << err.str();
   const Table plain = readCsv(out + "/plain/summary.csv");
 
-  const StudyRunOptions o = optionsFor(study, out + "/killed", &err);
+  const StudyRunOptions o = studyOptions(study, out + "/killed", &err);
   ExitCode first = kExitOk;
   std::thread run([&] { first = runStudy(o); });
   const std::string id = plain[1][column(plain, "case_id")];
@@ -259,7 +245,7 @@ TEST(StudyFailures, FailingCaseIsRecordedAndChangedParametersAreRefused) {
       "[[axis]]\nkey = \"numerics.max_energy_balance_error\"\nvalues = [0.1, 1e-9]\n";
   const std::string study = writeStudy(out, text);
   std::ostringstream err;
-  const StudyRunOptions o = optionsFor(study, out + "/results", &err);
+  const StudyRunOptions o = studyOptions(study, out + "/results", &err);
   ASSERT_EQ(runStudy(o), kExitCasesFailed) << err.str();
   const Table t = readCsv(out + "/results/summary.csv");
   ASSERT_EQ(t.size(), 3u);
@@ -285,7 +271,7 @@ TEST(StudyFailures, FailingCaseIsRecordedAndChangedParametersAreRefused) {
 TEST(StudyCommandLine, UnknownCaseIsBadInput) {
   const std::string out = freshDir("unknown_case");
   std::ostringstream err;
-  StudyRunOptions o = optionsFor(kSmoke, out, &err);
+  StudyRunOptions o = studyOptions(kSmoke, out, &err);
   o.only_case = "theta050";
   EXPECT_EQ(runStudy(o), kExitBadInput);
   EXPECT_NE(err.str().find("theta000 theta045 theta090"), std::string::npos) << err.str();
