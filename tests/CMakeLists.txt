@@ -27,6 +27,11 @@ add_test(NAME bench.performance_report
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/performance_report.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/bench-performance-report)
 set_tests_properties(bench.performance_report PROPERTIES TIMEOUT 60 LABELS bench)
+# bench/time-to-answer's tables from a kept sample of its outputs.
+add_test(NAME bench.time_to_answer
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/time_to_answer.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/bench-time-to-answer)
+set_tests_properties(bench.time_to_answer PROPERTIES TIMEOUT 60 LABELS bench)
 
 # Fuzzing the scene, study and --set parsers and the run.h5 reader (libFuzzer from clang,
 # seeded): 10^5 inputs per target. Found inputs that broke something are kept in
