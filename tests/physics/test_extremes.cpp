@@ -147,8 +147,11 @@ INSTANTIATE_TEST_SUITE_P(
         // before).
         Extreme{"edge_radius_4d", {"tool.edge_radius_um=56", "cut.depth_of_cut_mm=0.06"}},
         Extreme{"depth_one_disc", {"cut.depth_of_cut_mm=0.014", "tool.edge_radius_um=5"}},
+        // A disc freed ahead of the rake face is squeezed out between it and the chip at 860 m/s
+        // with the presets' fracture energies (the same at half the time step; 226 m/s
+        // at 7 um): above the fibre-recoil bound, so the run stops (docs/accuracy.md).
+        Extreme{"rake_minus30", {"tool.rake_angle_deg=-30"}, Outcome::Stopped},
         // Eject discs by brittle failure (fibre recoil), within the bound (docs/accuracy.md).
-        Extreme{"rake_minus30", {"tool.rake_angle_deg=-30"}},
         Extreme{"rake_plus45", {"tool.rake_angle_deg=45"}},
         Extreme{"clearance_30", {"tool.clearance_angle_deg=30"}},
         Extreme{"theta_89_9", {"specimen.fibre_orientation_deg=89.9"}},
