@@ -77,7 +77,7 @@ TEST(CalibratedPreset, DoubleCantileverBeamGivesGIcAt14um) {
 }
 
 // Both fracture tests in a specimen longer than mode II's cohesive zone (240 x 40 discs, 3.4 x
-// 0.56 mm at 14 um): G_Ic and G_IIc within their targets. About 40 min on 2 cores, so it runs
+// 0.56 mm at 14 um): G_Ic and G_IIc within their targets. About an hour on 2 cores, so it runs
 // only with CHIPDEM_SLOW_TESTS=1 (`ctest -L slow`).
 TEST(CalibratedPreset, FractureTestsLongerThanTheCohesiveZoneGiveGIcAndGIIcAt14um) {
   if (!std::getenv("CHIPDEM_SLOW_TESTS")) GTEST_SKIP() << "slow: set CHIPDEM_SLOW_TESTS=1";
