@@ -15,6 +15,11 @@ expect_exit() {
 expect_stderr() {  # PATTERN DESCRIPTION
   grep -q -- "$1" "$WORK/err.txt" || fail "$2: stderr lacks '$1': $(cat "$WORK/err.txt")"
 }
+# A report's table: PATTERN DESCRIPTION, a fixed string $WORK/table.md must hold (its stderr in
+# $WORK/err.txt is shown with it on failure).
+table_has() {
+  grep -qF -- "$1" "$WORK/table.md" || fail "$2: the table lacks '$1':"$'\n'"$(cat "$WORK/table.md" "$WORK/err.txt")"
+}
 finish() {
   if [ "$failures" -eq 0 ]; then echo "all checks passed"; exit 0; fi
   echo "$failures check(s) failed"; exit 1
